@@ -1,0 +1,1 @@
+# coupling/: populated by later issues

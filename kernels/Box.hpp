@@ -1,0 +1,32 @@
+// Implements: a uniform Cartesian block of cells, lexicographic index n = x + nx (y + ny z)
+// (x fastest, so structure-of-arrays rows are contiguous in x). Units: cells.
+#pragma once
+#include <Kokkos_Core.hpp>
+#include <cstdint>
+
+namespace wingbeat::kernels {
+
+struct Box {
+  int nx = 1, ny = 1, nz = 1;
+  KOKKOS_INLINE_FUNCTION std::int64_t cells() const {
+    return std::int64_t(nx) * std::int64_t(ny) * std::int64_t(nz);
+  }
+  KOKKOS_INLINE_FUNCTION int index(int x, int y, int z) const { return x + nx * (y + ny * z); }
+};
+
+/// Per-face boundary kind of a block: periodic wrap, or a (moving) halfway bounce-back wall.
+enum class FaceKind : int { Periodic = 0, Wall = 1 };
+
+/// Faces are ordered x-, x+, y-, y+, z-, z+.
+struct FaceSet {
+  FaceKind kind[6] = {FaceKind::Periodic, FaceKind::Periodic, FaceKind::Periodic,
+                      FaceKind::Periodic, FaceKind::Periodic, FaceKind::Periodic};
+  double velocity[6][3] = {};  ///< wall velocity of each face, lattice units
+  bool anyWall() const {
+    for (auto k : kind)
+      if (k == FaceKind::Wall) return true;
+    return false;
+  }
+};
+
+}  // namespace wingbeat::kernels

@@ -1,0 +1,72 @@
+// Implements: halfway bounce-back on block faces marked as walls (Ladd 1994), with the
+// moving-wall term of Bouzidi, Firdaouss & Lallemand (2001) at rho_w = 1:
+//   f~_n(x, t+1) = f~*_opp(n)(x, t) + 6 w_n (c_n . u_w)   when x - c_n lies beyond a wall face.
+// The wall sits half a cell outside the first/last cell layer. The listed cells (those
+// touching a wall face) are re-gathered from the source copy and re-collided after the bulk
+// kernel, so the bulk kernel stays branch-free. Units: lattice.
+// Test: tests/kernels/test_WallBoundary.cpp
+#pragma once
+#include <Kokkos_Core.hpp>
+#include <vector>
+#include "kernels/D3Q27.hpp"
+#include "kernels/PdfField.hpp"
+#include "kernels/StreamCollide.hpp"
+#include "kernels/Unroll.hpp"
+
+namespace wingbeat::kernels {
+
+template <class T, class Op, class MemSpace>
+struct WallStreamCollide {
+  using view_type = typename PdfField<T, MemSpace>::view_type;
+  view_type src, dst;
+  Kokkos::View<const int*, MemSpace> cells;
+  Box box;
+  int wall[6];         // 1 where the face is a wall
+  T uw[6][3];          // face velocities
+  CollisionParams<T> params;
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    const int c = cells(i);
+    const int x = c % box.nx, y = (c / box.nx) % box.ny, z = c / (box.nx * box.ny);
+    T f[27];
+    WINGBEAT_UNROLL
+    for (int n = 0; n < 27; ++n) {
+      const int cx = D3Q27::cx(n), cy = D3Q27::cy(n), cz = D3Q27::cz(n);
+      const int xs = x - cx, ys = y - cy, zs = z - cz;
+      int face = -1;
+      if (xs < 0 && wall[0]) face = 0;
+      else if (xs >= box.nx && wall[1]) face = 1;
+      else if (ys < 0 && wall[2]) face = 2;
+      else if (ys >= box.ny && wall[3]) face = 3;
+      else if (zs < 0 && wall[4]) face = 4;
+      else if (zs >= box.nz && wall[5]) face = 5;
+      if (face >= 0) {
+        const T cu = T(cx) * uw[face][0] + T(cy) * uw[face][1] + T(cz) * uw[face][2];
+        f[n] = src(c, D3Q27::opposite(n)) + T(6.0 * D3Q27::w(n)) * cu;
+      } else {
+        f[n] = src(box.index(wrapIndex(xs, box.nx), wrapIndex(ys, box.ny), wrapIndex(zs, box.nz)), n);
+      }
+    }
+    Op::template collide<T, T>(f, params);
+    WINGBEAT_UNROLL
+    for (int n = 0; n < 27; ++n) dst(c, n) = f[n];
+  }
+};
+
+/// Cells of the block that touch a wall face (host list, built once at set-up).
+inline std::vector<int> wallCells(const Box& b, const FaceSet& faces) {
+  std::vector<int> out;
+  const bool w[6] = {faces.kind[0] == FaceKind::Wall, faces.kind[1] == FaceKind::Wall,
+                     faces.kind[2] == FaceKind::Wall, faces.kind[3] == FaceKind::Wall,
+                     faces.kind[4] == FaceKind::Wall, faces.kind[5] == FaceKind::Wall};
+  for (int z = 0; z < b.nz; ++z)
+    for (int y = 0; y < b.ny; ++y)
+      for (int x = 0; x < b.nx; ++x) {
+        const bool touch = (w[0] && x == 0) || (w[1] && x == b.nx - 1) || (w[2] && y == 0) ||
+                           (w[3] && y == b.ny - 1) || (w[4] && z == 0) || (w[5] && z == b.nz - 1);
+        if (touch) out.push_back(b.index(x, y, z));
+      }
+  return out;
+}
+
+}  // namespace wingbeat::kernels

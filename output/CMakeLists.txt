@@ -1,0 +1,1 @@
+# output/: populated by later issues

@@ -1,0 +1,19 @@
+# src/: case loading, unit conversion, validation cases, benchmarks, CLI.
+add_library(wingbeat_core STATIC
+  UnitConverter.cpp
+  CaseReader.cpp
+  TaylorGreen.cpp
+  TaylorGreenCase.cpp
+  ChannelFlow.cpp
+  validate/Report.cpp
+  validate/Cases.cpp
+  validate/TaylorGreenValidation.cpp
+  validate/PoiseuilleValidation.cpp
+  bench/StreamTriad.cpp
+  bench/LatticeBench.cpp)
+target_link_libraries(wingbeat_core PUBLIC wingbeat_kernels fmt::fmt tomlplusplus::tomlplusplus
+                      nlohmann_json::nlohmann_json)
+
+add_executable(wingbeat main.cpp)
+target_link_libraries(wingbeat PRIVATE wingbeat_core CLI11::CLI11)
+set_target_properties(wingbeat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

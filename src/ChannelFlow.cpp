@@ -1,0 +1,73 @@
+#include "src/ChannelFlow.hpp"
+#include <Kokkos_Core.hpp>
+#include <cmath>
+#include <vector>
+#include "kernels/UniformLattice.hpp"
+
+namespace wingbeat {
+namespace {
+
+using Exec = Kokkos::DefaultExecutionSpace;
+using Mem = Exec::memory_space;
+
+template <class T>
+ChannelResult run(const ChannelSetup& s) {
+  kernels::Box box{1, s.h, 1};
+  kernels::FaceSet faces;
+  faces.kind[2] = kernels::FaceKind::Wall;
+  faces.kind[3] = kernels::FaceKind::Wall;
+  const double nu = (s.tau - 0.5) / 3.0;
+  const double H = s.h;
+  double force[3] = {0, 0, 0};
+  if (s.drive == ChannelSetup::Drive::BodyForce) force[0] = 8.0 * nu * s.uMax / (H * H);
+  else faces.velocity[3][0] = s.uMax;
+  auto exact = [&](int y) {
+    const double yy = y + 0.5;
+    return s.drive == ChannelSetup::Drive::BodyForce ? force[0] / (2 * nu) * yy * (H - yy) : s.uMax * yy / H;
+  };
+
+  kernels::UniformLattice<T, Exec> lat(box, faces, s.collision);
+  kernels::MacroFields<Mem> macro(box.cells(), false);
+  Kokkos::deep_copy(macro.rho, 1.0);
+  Kokkos::deep_copy(macro.u, 0.0);
+  kernels::initFromMacro<T>(lat.space(), lat.state(), macro, s.tau);
+  kernels::CollisionParams<T> p;
+  p.omega = T(1.0 / s.tau);
+  for (int d = 0; d < 3; ++d) p.force[d] = T(force[d]);
+
+  auto uH = Kokkos::create_mirror_view(macro.u);
+  std::vector<double> prev(s.h, 0.0);
+  ChannelResult r;
+  for (r.steps = 0; r.steps < s.maxSteps;) {
+    for (int k = 0; k < 100; ++k) lat.step(p);
+    r.steps += 100;
+    kernels::computeMacro<T>(lat.space(), lat.state(), macro, force);
+    Kokkos::deep_copy(uH, macro.u);
+    double change = 0;
+    for (int y = 0; y < s.h; ++y) {
+      change = std::max(change, std::abs(uH(y, 0) - prev[y]));
+      prev[y] = uH(y, 0);
+    }
+    if (change < s.tolerance * s.uMax) {
+      r.converged = true;
+      break;
+    }
+  }
+  double num = 0, den = 0;
+  for (int y = 0; y < s.h; ++y) {
+    const double e = uH(y, 0) - exact(y);
+    num += e * e;
+    den += exact(y) * exact(y);
+    r.maxError = std::max(r.maxError, std::abs(e) / s.uMax);
+  }
+  r.l2Error = std::sqrt(num / den);
+  return r;
+}
+
+}  // namespace
+
+ChannelResult runChannel(const ChannelSetup& s) {
+  return withPrecision(s.precision, [&](auto t) { return run<decltype(t)>(s); });
+}
+
+}  // namespace wingbeat

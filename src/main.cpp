@@ -1,0 +1,119 @@
+// wingbeat: command-line entry point (CLI11). Subcommands: run, validate, bench.
+// Exit codes: 0 success / passed, 1 validation out of tolerance, 2 bad input.
+#include <CLI/CLI.hpp>
+#include <Kokkos_Core.hpp>
+#include <fmt/format.h>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include "src/CaseReader.hpp"
+#include "src/Precision.hpp"
+#include "src/TaylorGreenCase.hpp"
+#include "src/bench/LatticeBench.hpp"
+#include "src/bench/StreamTriad.hpp"
+#include "src/validate/Cases.hpp"
+
+namespace {
+
+struct KokkosSession {
+  explicit KokkosSession(int threads) {
+    // libgomp already read OMP_PROC_BIND at load time; unset means "false" (no binding).
+    // Saying so silences Kokkos' advice; set OMP_PROC_BIND=spread OMP_PLACES=threads to bind.
+    setenv("OMP_PROC_BIND", "false", 0);
+    Kokkos::InitArguments args;
+    args.num_threads = threads;
+    Kokkos::initialize(args);
+  }
+  ~KokkosSession() { Kokkos::finalize(); }
+};
+
+std::string execSpaceName() { return Kokkos::DefaultExecutionSpace::name(); }
+int concurrency() { return Kokkos::DefaultExecutionSpace::concurrency(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"wingbeat: lattice-Boltzmann simulator of passively pitching flapping wings"};
+  app.require_subcommand(1);
+  int threads = -1;
+  app.add_option("--threads", threads, "host threads (default: OMP_NUM_THREADS or all cores)");
+
+  // run
+  auto* run = app.add_subcommand("run", "run a case file");
+  std::string casePath;
+  run->add_option("case", casePath, "case file (TOML)")->required()->check(CLI::ExistingFile);
+
+  // validate
+  auto* val = app.add_subcommand("validate", "run a verification case of VALIDATION.md");
+  std::string valName, jsonPath;
+  wingbeat::validate::Options vopt;
+  val->add_option("case", valName, "case name")->required()->check(CLI::IsMember(wingbeat::validate::caseNames()));
+  val->add_option("--json", jsonPath, "also write the result as JSON to this file");
+  val->add_option("--collision", vopt.collision, "collision operator")->check(CLI::IsMember({"cumulant", "bgk"}));
+  val->add_option("--precision", vopt.precision, "storage precision")->check(CLI::IsMember({"float", "double"}));
+  val->add_flag("--quick", vopt.quick, "the small version used by the test suite");
+
+  // bench
+  auto* bench = app.add_subcommand("bench", "uniform periodic box: MLUPS and memory roofline fraction");
+  wingbeat::bench::LatticeBenchOptions bopt;
+  std::string bprec = "float", bcoll = "cumulant";
+  bench->add_option("--n", bopt.n, "cells per side")->check(CLI::Range(8, 1024));
+  bench->add_option("--steps", bopt.steps, "timed steps")->check(CLI::Range(1, 100000));
+  bench->add_option("--precision", bprec, "float|double")->check(CLI::IsMember({"float", "double"}));
+  bench->add_option("--collision", bcoll, "cumulant|bgk")->check(CLI::IsMember({"cumulant", "bgk"}));
+  std::size_t streamMiB = 256;
+  bench->add_option("--stream-mib", streamMiB, "STREAM array size in MiB")->check(CLI::Range(8, 8192));
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*run) {
+      auto reader = wingbeat::CaseReader::fromFile(casePath);
+      const std::string kind = reader.string("case.kind", std::nullopt, {"taylor-green"});
+      auto c = wingbeat::TaylorGreenCase::read(reader);
+      reader.finish();
+      (void)c.setup();  // unit checks before anything runs
+      KokkosSession k(threads);
+      fmt::print("wingbeat run {} ({} execution space, {} threads)\n", casePath, execSpaceName(), concurrency());
+      return wingbeat::runTaylorGreenCase(c);
+    }
+    if (*val) {
+      KokkosSession k(threads);
+      fmt::print("wingbeat validate {} ({} execution space, {} threads)\n", valName, execSpaceName(), concurrency());
+      const auto rep = wingbeat::validate::run(valName, vopt);
+      fmt::print("{}", rep.text());
+      if (!jsonPath.empty()) rep.writeJson(jsonPath);
+      return rep.passed() ? 0 : 1;
+    }
+    if (*bench) {
+      bopt.precision = wingbeat::precisionFromName(bprec);
+      bopt.collision = wingbeat::kernels::collisionFromName(bcoll);
+      KokkosSession k(threads);
+      fmt::print("wingbeat bench: {}^3 periodic box, D3Q27 {} / {}, {} steps\n", bopt.n, bcoll, bprec, bopt.steps);
+      fmt::print("  execution space {}, threads {}\n", execSpaceName(), concurrency());
+      const auto st = wingbeat::bench::streamTriad(streamMiB << 20);
+      fmt::print("  STREAM triad bandwidth: {:.1f} GB/s (3 x {} MiB arrays, best of {})\n", st.bandwidth_GBs,
+                 streamMiB, st.repetitions);
+      const auto r = wingbeat::bench::latticeBench(bopt);
+      const double roof = st.bandwidth_GBs * 1e9 / double(r.bytesPerCellMoved) / 1e6;
+      fmt::print("  performance: {:.1f} MLUPS ({:.3f} s for {} steps)\n", r.mlups, r.wall_s, bopt.steps);
+      fmt::print("  bytes per cell update (as implemented, A-B pull): {} B moved ({} B read + {} B written), "
+                 "{} B stored per cell\n",
+                 r.bytesPerCellMoved, r.bytesPerCellMoved / 2, r.bytesPerCellMoved / 2, r.bytesPerCellStored);
+      fmt::print("  memory roofline: {:.1f} MLUPS; achieved fraction {:.3f} ({:.1f} GB/s effective)\n", roof,
+                 r.mlups / roof, r.mlups * 1e6 * r.bytesPerCellMoved / 1e9);
+      return 0;
+    }
+  } catch (const wingbeat::CaseError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

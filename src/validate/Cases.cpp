@@ -1,0 +1,16 @@
+#include "src/validate/Cases.hpp"
+#include <stdexcept>
+
+namespace wingbeat::validate {
+
+std::vector<std::string> caseNames() { return {"taylor-green", "poiseuille"}; }
+
+Report run(const std::string& name, const Options& opt) {
+  if (name == "taylor-green") return taylorGreen(opt);
+  if (name == "poiseuille") return poiseuille(opt);
+  std::string known;
+  for (const auto& n : caseNames()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown validation case '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace wingbeat::validate

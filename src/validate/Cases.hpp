@@ -1,0 +1,23 @@
+// Implements: the registry of `wingbeat validate NAME` cases (VALIDATION.md), each
+// returning a Report with measured vs reference values and pass/fail.
+#pragma once
+#include <string>
+#include <vector>
+#include "src/validate/Report.hpp"
+
+namespace wingbeat::validate {
+
+struct Options {
+  std::string collision = "cumulant";
+  std::string precision = "double";
+  bool quick = false;  ///< the smaller version that the test suite runs
+};
+
+std::vector<std::string> caseNames();
+/// Throws std::invalid_argument for an unknown name.
+Report run(const std::string& name, const Options& opt);
+
+Report taylorGreen(const Options& opt);
+Report poiseuille(const Options& opt);
+
+}  // namespace wingbeat::validate
