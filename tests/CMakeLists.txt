@@ -7,7 +7,7 @@ include(GoogleTest)
 
 function(wingbeat_test_suite name label)
   add_executable(${name} test_main.cpp ${ARGN})
-  target_link_libraries(${name} PRIVATE wingbeat_core GTest::gtest)
+  target_link_libraries(${name} PRIVATE wingbeat_core wingbeat_geometry wingbeat_coupling GTest::gtest)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
@@ -16,7 +16,8 @@ function(wingbeat_test_suite name label)
 endfunction()
 
 file(GLOB WINGBEAT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernels/test_*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/test_*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/geometry/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/coupling/test_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/output/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/test_*.cpp)
 wingbeat_test_suite(wingbeat_tests unit ${WINGBEAT_UNIT_TESTS})
 
 file(GLOB WINGBEAT_VALIDATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/test_*.cpp)
