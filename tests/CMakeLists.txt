@@ -9,10 +9,13 @@ function(wingbeat_test_suite name label)
   add_executable(${name} test_main.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE wingbeat_core wingbeat_geometry wingbeat_coupling GTest::gtest)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE WINGBEAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             WINGBEAT_BINARY="$<TARGET_FILE:wingbeat>")
+  add_dependencies(${name} wingbeat)
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS ${label} TIMEOUT 900
-               ENVIRONMENT "OMP_PROC_BIND=false;WINGBEAT_SOURCE_DIR=${PROJECT_SOURCE_DIR};WINGBEAT_BINARY=$<TARGET_FILE:wingbeat>")
+               ENVIRONMENT OMP_PROC_BIND=false)
 endfunction()
 
 file(GLOB WINGBEAT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernels/test_*.cpp
