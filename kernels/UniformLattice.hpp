@@ -4,6 +4,7 @@
 // per wall cell. Units: lattice. Test: tests/kernels/test_StreamCollide.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <functional>
 #include <utility>
 #include "kernels/Macroscopic.hpp"
 #include "kernels/StreamCollide.hpp"
@@ -40,8 +41,11 @@ class UniformLattice {
   static constexpr std::size_t bytesPerCellMoved() { return 2 * field_type::bytesPerCell(); }
   std::int64_t wallCellCount() const { return wallCells_.extent(0); }
 
-  /// One time step. Does not fence.
-  void step(const CollisionParams<T>& p) {
+  /// One time step. `beforeStream(src)` runs on the source copy (post-collision state of the
+  /// last step) before the bulk kernel: moving-body boundaries write their bounce-back
+  /// values there. Does not fence.
+  void step(const CollisionParams<T>& p, const std::function<void(field_type&)>& beforeStream = {}) {
+    if (beforeStream) beforeStream(a_);
     withCollision(collision_, [&](auto op) {
       using Op = decltype(op);
       streamCollide<T, Op>(space_, a_, b_, p);

@@ -5,10 +5,12 @@ add_library(wingbeat_core STATIC
   TaylorGreen.cpp
   TaylorGreenCase.cpp
   ChannelFlow.cpp
+  OffsetChannel.cpp
   validate/Report.cpp
   validate/Cases.cpp
   validate/TaylorGreenValidation.cpp
   validate/PoiseuilleValidation.cpp
+  validate/CouetteOffsetValidation.cpp
   bench/StreamTriad.cpp
   bench/LatticeBench.cpp)
 target_link_libraries(wingbeat_core PUBLIC wingbeat_kernels fmt::fmt tomlplusplus::tomlplusplus

@@ -3,11 +3,12 @@
 
 namespace wingbeat::validate {
 
-std::vector<std::string> caseNames() { return {"taylor-green", "poiseuille"}; }
+std::vector<std::string> caseNames() { return {"taylor-green", "poiseuille", "couette-offset"}; }
 
 Report run(const std::string& name, const Options& opt) {
   if (name == "taylor-green") return taylorGreen(opt);
   if (name == "poiseuille") return poiseuille(opt);
+  if (name == "couette-offset") return couetteOffset(opt);
   std::string known;
   for (const auto& n : caseNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown validation case '" + name + "' (known: " + known + ")");

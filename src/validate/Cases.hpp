@@ -19,5 +19,6 @@ Report run(const std::string& name, const Options& opt);
 
 Report taylorGreen(const Options& opt);
 Report poiseuille(const Options& opt);
+Report couetteOffset(const Options& opt);
 
 }  // namespace wingbeat::validate

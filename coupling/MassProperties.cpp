@@ -1,0 +1,17 @@
+// Implements: coupling/MassProperties.hpp.
+#include "coupling/MassProperties.hpp"
+#include <fmt/format.h>
+#include <stdexcept>
+
+namespace wingbeat::coupling {
+
+void MassProperties::check() const {
+  if (!(Jy_kgm2 > 0)) throw std::invalid_argument(fmt::format("mass properties: J_y = {} kg m^2 must be > 0", Jy_kgm2));
+  if (!(mass_kg >= 0)) throw std::invalid_argument(fmt::format("mass properties: m = {} kg must be >= 0", mass_kg));
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(inertia());
+  if (!(es.eigenvalues().minCoeff() > 0))
+    throw std::invalid_argument(fmt::format("mass properties: inertia matrix not positive definite (J_y = {}, J_z = {}, "
+                                            "J_yz = {} kg m^2)", Jy_kgm2, Jz_kgm2, Jyz_kgm2));
+}
+
+}  // namespace wingbeat::coupling

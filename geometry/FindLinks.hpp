@@ -1,0 +1,150 @@
+// Implements: link-surface intersection on the device, filling kernels::BoundaryLinks for
+// the interpolated bounce-back of Bouzidi, Firdaouss & Lallemand (2001). For every node x_f
+// of the band and each of the 26 non-rest D3Q27 directions i, the segment x_f -> x_f + c_i
+// is tested against the body surface; a cut appends one link with
+//   cell  = box.index(x_f)           dir = i (from x_f towards the wall)
+//   q     = |x_f -> cut| / |c_i|, clamped to [kMinLinkQ, 1]
+//   uw    = v(x_cut) dt/dx, lattice units, lattice-frame components (v = V + omega × (X - x_O))
+//   flags = kLinkSecondNode when x_f - c_i is inside the block, not solid (own closed body or
+//           options.solidMask & kSolid) and x_f - c_i -> x_f is not cut by this surface
+//   body  = bodyId
+// Closed shapes (sphere, cylinder): links only from nodes outside to nodes inside the body
+// (DeviceShape::inside; a node on the surface is solid, so q is in (0, 1] with q = 1 when
+// the neighbour lies on the surface). Segments between two outside nodes that graze the
+// body are not links. Zero-thickness plate: both sides are fluid, so one geometric crossing
+// gives two links, (x_f, i, q) and (x_f + c_i, opposite(i), 1 - q), the crossing point being
+// computed once in canonical (- side -> + side) order by both ends. Side rule: a node is on
+// the + side iff x_b > 0, i.e. nodes exactly on the plate plane belong to the - side; the
+// - side node of such a crossing has q = 0, clamped to kMinLinkQ (so q + q' = 1 + 1e-6 for
+// that pair only). Every node therefore has exactly one side and no link is ever lost.
+// Work is proportional to the band (MDRange over the band only). Does not fence; does not
+// reset out.count (call resetLinks once per step before the first body). Units: lattice
+// (cells, cells per step); shape in body metres. Test: tests/geometry/test_FindLinksSphere.cpp,
+// tests/geometry/test_FindLinksPlate.cpp
+#pragma once
+#include <Kokkos_Core.hpp>
+#include <cstdint>
+#include "geometry/LatticeFrame.hpp"
+#include "geometry/LatticeTransform.hpp"
+#include "geometry/RigidMotionPod.hpp"
+#include "geometry/Shape.hpp"
+#include "geometry/SolidMask.hpp"
+#include "kernels/BoundaryLinks.hpp"
+#include "kernels/D3Q27.hpp"
+
+namespace wingbeat::geometry {
+
+/// Smallest q stored (a node lying on the surface itself).
+inline constexpr double kMinLinkQ = 1e-6;
+
+template <class MemSpace>
+struct FindLinksOptions {
+  /// Optional, size box.cells(): cells with the kSolid bit are not fluid (other bodies, or
+  /// a combined mask at the current pose). Empty: only this body's own interior is excluded.
+  Kokkos::View<const std::uint8_t*, MemSpace> solidMask;
+  /// Optional diagnostic: incremented once per visited node (tests; costs one atomic/node).
+  Kokkos::View<unsigned long long, MemSpace> visited;
+};
+
+template <class MemSpace>
+struct FindLinksKernel {
+  DeviceShape<MemSpace> shape;
+  LatticeTransform xf;
+  kernels::Box box;
+  kernels::BoundaryLinks<MemSpace> out;
+  Kokkos::View<const std::uint8_t*, MemSpace> solidMask;
+  Kokkos::View<unsigned long long, MemSpace> visited;
+  double reach_m;  ///< longest link in body metres (sqrt(3) dx), for the quick reject
+  int bodyId;
+
+  KOKKOS_INLINE_FUNCTION bool maskedSolid(int c) const {
+    return solidMask.data() != nullptr && (solidMask(c) & kSolid) != 0;
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i, int j, int k) const {
+    if (visited.data() != nullptr) Kokkos::atomic_increment(&visited());
+    const int cell = box.index(i, j, k);
+    if (maskedSolid(cell)) return;
+    double x0[3];
+    xf.toBody(i, j, k, x0);
+    if (shape.farFrom(x0, reach_m)) return;
+    const bool plate = !shape.closed();
+    if (!plate && shape.inside(x0)) return;
+    const bool side0 = DeviceShape<MemSpace>::plusSide(x0);
+    for (int n = 0; n < 27; ++n) {
+      if (n == kernels::D3Q27::rest) continue;
+      const int cx = kernels::D3Q27::cx(n), cy = kernels::D3Q27::cy(n), cz = kernels::D3Q27::cz(n);
+      double x1[3];
+      xf.toBody(i + cx, j + cy, k + cz, x1);
+      double q;
+      if (plate) {
+        const bool side1 = DeviceShape<MemSpace>::plusSide(x1);
+        if (side0 == side1) continue;
+        double t;
+        const bool hit = side0 ? shape.plateCrossing(x1, x0, t) : shape.plateCrossing(x0, x1, t);
+        if (!hit) continue;
+        q = side0 ? 1.0 - t : t;
+      } else {
+        if (!shape.inside(x1)) continue;
+        const double d[3] = {x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]};
+        double tin, tout;
+        q = shape.solidInterval(x0, d, tin, tout) ? tin : 1.0;  // miss only by round-off
+      }
+      q = q < kMinLinkQ ? kMinLinkQ : (q > 1.0 ? 1.0 : q);
+      // second node x_f - c_i
+      int flags = 0;
+      const int mi = i - cx, mj = j - cy, mk = k - cz;
+      if (mi >= 0 && mi < box.nx && mj >= 0 && mj < box.ny && mk >= 0 && mk < box.nz &&
+          !maskedSolid(box.index(mi, mj, mk))) {
+        double xm[3];
+        xf.toBody(mi, mj, mk, xm);
+        if (!(shape.closed() && shape.inside(xm)) && !shape.segmentCut(xm, x0)) flags |= kernels::kLinkSecondNode;
+      }
+      const int slot = out.append();
+      if (slot < 0) continue;
+      const double pc[3] = {i + q * cx, j + q * cy, k + q * cz};
+      double u[3];
+      xf.wallVelocity(pc, u);
+      out.cell(slot) = cell;
+      out.dir(slot) = n;
+      out.q(slot) = q;
+      out.uw(slot, 0) = u[0];
+      out.uw(slot, 1) = u[1];
+      out.uw(slot, 2) = u[2];
+      out.flags(slot) = flags;
+      out.body(slot) = bodyId;
+    }
+  }
+};
+
+/// Appends the links of one body to `out` (see the header comment for every field).
+/// `band`: nodes to search, usually Shape::band(pose, frame) (body bounds + 2 cells).
+template <class ExecSpace>
+void findLinks(const ExecSpace& space, const DeviceShape<typename ExecSpace::memory_space>& shape,
+               const RigidMotionPod& motion, const LatticeFrame& frame, int bodyId, const Band& band,
+               const kernels::BoundaryLinks<typename ExecSpace::memory_space>& out,
+               const FindLinksOptions<typename ExecSpace::memory_space>& options = {}) {
+  if (band.empty()) return;
+  using Mem = typename ExecSpace::memory_space;
+  FindLinksKernel<Mem> k{shape,
+                         LatticeTransform::make(motion, frame),
+                         frame.box,
+                         out,
+                         options.solidMask,
+                         options.visited,
+                         1.7320508075688772 * frame.dx_m * (1.0 + 1e-12),
+                         bodyId};
+  Kokkos::parallel_for("wingbeat::geometry::FindLinks",
+                       Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left>>(
+                           space, {band.lo[0], band.lo[1], band.lo[2]}, {band.hi[0], band.hi[1], band.hi[2]}),
+                       k);
+}
+
+/// Empties the list (count = 0, overflow = 0) on `space`, without fencing.
+template <class ExecSpace>
+void resetLinks(const ExecSpace& space, const kernels::BoundaryLinks<typename ExecSpace::memory_space>& out) {
+  Kokkos::deep_copy(space, out.count, 0);
+  Kokkos::deep_copy(space, out.overflow, 0);
+}
+
+}  // namespace wingbeat::geometry
