@@ -14,17 +14,20 @@ struct Box {
   KOKKOS_INLINE_FUNCTION int index(int x, int y, int z) const { return x + nx * (y + ny * z); }
 };
 
-/// Per-face boundary kind of a block: periodic wrap, or a (moving) halfway bounce-back wall.
-enum class FaceKind : int { Periodic = 0, Wall = 1 };
+/// Per-face boundary kind of a block: periodic wrap; (moving) halfway bounce-back wall;
+/// velocity inlet (incoming populations at equilibrium, rho = 1, u = face velocity);
+/// outflow (incoming populations copied from the cell's own post-collision state,
+/// a zero-gradient extrapolation).
+enum class FaceKind : int { Periodic = 0, Wall = 1, VelocityInlet = 2, Outflow = 3 };
 
 /// Faces are ordered x-, x+, y-, y+, z-, z+.
 struct FaceSet {
   FaceKind kind[6] = {FaceKind::Periodic, FaceKind::Periodic, FaceKind::Periodic,
                       FaceKind::Periodic, FaceKind::Periodic, FaceKind::Periodic};
-  double velocity[6][3] = {};  ///< wall velocity of each face, lattice units
+  double velocity[6][3] = {};  ///< wall or inlet velocity of each face, lattice units
   bool anyWall() const {
     for (auto k : kind)
-      if (k == FaceKind::Wall) return true;
+      if (k != FaceKind::Periodic) return true;
     return false;
   }
 };

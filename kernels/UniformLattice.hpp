@@ -52,7 +52,7 @@ class UniformLattice {
       if (wallCells_.extent(0) > 0) {
         WallStreamCollide<T, Op, mem_space> k{a_.f, b_.f, wallCells_, box_, {}, {}, p};
         for (int face = 0; face < 6; ++face) {
-          k.wall[face] = faces_.kind[face] == FaceKind::Wall ? 1 : 0;
+          k.wall[face] = int(faces_.kind[face]);
           for (int d = 0; d < 3; ++d) k.uw[face][d] = T(faces_.velocity[face][d]);
         }
         Kokkos::parallel_for(std::string("wingbeat::WallStreamCollide<") + Op::name + ">",

@@ -1,9 +1,13 @@
-// Implements: halfway bounce-back on block faces marked as walls (Ladd 1994), with the
-// moving-wall term of Bouzidi, Firdaouss & Lallemand (2001) at rho_w = 1:
-//   f~_n(x, t+1) = f~*_opp(n)(x, t) + 6 w_n (c_n . u_w)   when x - c_n lies beyond a wall face.
-// The wall sits half a cell outside the first/last cell layer. The listed cells (those
-// touching a wall face) are re-gathered from the source copy and re-collided after the bulk
-// kernel, so the bulk kernel stays branch-free. Units: lattice.
+// Implements: the non-periodic block faces. For a population n of cell x whose source x - c_n
+// lies beyond a face:
+//   Wall: halfway bounce-back (Ladd 1994) with the moving-wall term (Bouzidi, Firdaouss &
+//     Lallemand 2001) at rho_w = 1:  f~_n(x, t+1) = f~*_opp(n)(x, t) + 6 w_n (c_n . u_w);
+//     the wall sits half a cell outside the first/last cell layer.
+//   VelocityInlet: f~_n = f~eq_n(rho = 1, u_in) (second-order equilibrium).
+//   Outflow: f~_n(x, t+1) = f~*_n(x, t), zero-gradient extrapolation of the outgoing state.
+// The listed cells (those touching a non-periodic face) are re-gathered from the source
+// copy and re-collided after the bulk kernel, so the bulk kernel stays branch-free.
+// Units: lattice.
 // Test: tests/kernels/test_WallBoundary.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
@@ -21,7 +25,7 @@ struct WallStreamCollide {
   view_type src, dst;
   Kokkos::View<const int*, MemSpace> cells;
   Box box;
-  int wall[6];         // 1 where the face is a wall
+  int wall[6];         // FaceKind of each face (0 = periodic)
   T uw[6][3];          // face velocities
   CollisionParams<T> params;
 
@@ -42,7 +46,14 @@ struct WallStreamCollide {
       else if (zs >= box.nz && wall[5]) face = 5;
       if (face >= 0) {
         const T cu = T(cx) * uw[face][0] + T(cy) * uw[face][1] + T(cz) * uw[face][2];
-        f[n] = src(c, D3Q27::opposite(n)) + T(6.0 * D3Q27::w(n)) * cu;
+        if (wall[face] == int(FaceKind::Wall)) {
+          f[n] = src(c, D3Q27::opposite(n)) + T(6.0 * D3Q27::w(n)) * cu;
+        } else if (wall[face] == int(FaceKind::VelocityInlet)) {
+          const T usq = uw[face][0] * uw[face][0] + uw[face][1] * uw[face][1] + uw[face][2] * uw[face][2];
+          f[n] = T(D3Q27::w(n)) * (T(3) * cu + T(4.5) * cu * cu - T(1.5) * usq);
+        } else {
+          f[n] = src(c, n);
+        }
       } else {
         f[n] = src(box.index(wrapIndex(xs, box.nx), wrapIndex(ys, box.ny), wrapIndex(zs, box.nz)), n);
       }
@@ -56,9 +67,8 @@ struct WallStreamCollide {
 /// Cells of the block that touch a wall face (host list, built once at set-up).
 inline std::vector<int> wallCells(const Box& b, const FaceSet& faces) {
   std::vector<int> out;
-  const bool w[6] = {faces.kind[0] == FaceKind::Wall, faces.kind[1] == FaceKind::Wall,
-                     faces.kind[2] == FaceKind::Wall, faces.kind[3] == FaceKind::Wall,
-                     faces.kind[4] == FaceKind::Wall, faces.kind[5] == FaceKind::Wall};
+  bool w[6];
+  for (int k = 0; k < 6; ++k) w[k] = faces.kind[k] != FaceKind::Periodic;
   for (int z = 0; z < b.nz; ++z)
     for (int y = 0; y < b.ny; ++y)
       for (int x = 0; x < b.nx; ++x) {

@@ -1,0 +1,135 @@
+// Implements: the treatment of lattice nodes that a moving closed body covers or uncovers
+// (VALIDATION.md B.6), on copy A before the pull step:
+//  - an uncovered node (was solid, now fluid) is refilled with the equilibrium at the local
+//    wall velocity and the mean density of its fluid neighbours, plus the mean
+//    non-equilibrium part of those neighbours (extrapolation after Caiazzo 2008 / Lallemand
+//    & Luo 2003, eq. 18 simplified to a neighbour average);
+//  - the momentum the fluid gains or loses in the process is charged to the body
+//    (Wen et al. 2014, J. Comput. Phys. 266): a covered node gives its momentum j to the
+//    body, an uncovered node takes rho u_w from it.
+// Masks: bit `solidBit` marks solid cells; in the new mask `uncoveredBit` marks uncovered ones
+// (cleared here after the refill). Units: lattice. Test: tests/validation/test_MovingBodies.cpp
+#pragma once
+#include <Kokkos_Core.hpp>
+#include <cstdint>
+#include "kernels/D3Q27.hpp"
+#include "kernels/PdfField.hpp"
+#include "kernels/StreamCollide.hpp"
+
+namespace wingbeat::kernels {
+
+/// Rigid velocity field u(x) = V + omega x (x - origin), lattice units, block coordinates.
+struct RigidVelocity {
+  double v[3] = {0, 0, 0};
+  double omega[3] = {0, 0, 0};
+  double origin[3] = {0, 0, 0};
+  KOKKOS_INLINE_FUNCTION void at(double x, double y, double z, double u[3]) const {
+    const double r[3] = {x - origin[0], y - origin[1], z - origin[2]};
+    u[0] = v[0] + omega[1] * r[2] - omega[2] * r[1];
+    u[1] = v[1] + omega[2] * r[0] - omega[0] * r[2];
+    u[2] = v[2] + omega[0] * r[1] - omega[1] * r[0];
+  }
+};
+
+KOKKOS_INLINE_FUNCTION double equilibriumDeviation(int n, double rho, const double u[3]) {
+  const double cu = D3Q27::cx(n) * u[0] + D3Q27::cy(n) * u[1] + D3Q27::cz(n) * u[2];
+  const double usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+  return D3Q27::w(n) * ((rho - 1.0) + rho * (3.0 * cu + 4.5 * cu * cu - 1.5 * usq));
+}
+
+template <class T, class MemSpace>
+struct CoverUncoverKernel {
+  using value_type = double[];
+  using size_type = int;
+  int value_count = 6;
+  typename PdfField<T, MemSpace>::view_type f;
+  Box box;
+  Kokkos::View<const std::uint8_t*, MemSpace> oldMask;
+  Kokkos::View<std::uint8_t*, MemSpace> newMask;
+  std::uint8_t solidBit, uncoveredBit;
+  RigidVelocity motion;
+  int lo[3], ext[3];
+
+  KOKKOS_INLINE_FUNCTION void init(double* v) const {
+    for (int k = 0; k < 6; ++k) v[k] = 0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(double* d, const double* s) const {
+    for (int k = 0; k < 6; ++k) d[k] += s[k];
+  }
+  KOKKOS_INLINE_FUNCTION void join(volatile double* d, const volatile double* s) const {
+    for (int k = 0; k < 6; ++k) d[k] += s[k];
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(int idx, double* acc) const {
+    const int x = lo[0] + idx % ext[0], y = lo[1] + (idx / ext[0]) % ext[1], z = lo[2] + idx / (ext[0] * ext[1]);
+    const int c = box.index(x, y, z);
+    const bool wasSolid = oldMask(c) & solidBit;
+    const bool isSolid = newMask(c) & solidBit;
+    const double r[3] = {x - motion.origin[0], y - motion.origin[1], z - motion.origin[2]};
+    double dp[3] = {0, 0, 0};
+    if (!wasSolid && isSolid) {  // covered: the body absorbs the cell's momentum
+      for (int n = 0; n < 27; ++n) {
+        dp[0] += D3Q27::cx(n) * double(f(c, n));
+        dp[1] += D3Q27::cy(n) * double(f(c, n));
+        dp[2] += D3Q27::cz(n) * double(f(c, n));
+      }
+    } else if (newMask(c) & uncoveredBit) {  // uncovered: refill
+      double uw[3];
+      motion.at(x, y, z, uw);
+      double rhoSum = 0, neq[27];
+      for (int n = 0; n < 27; ++n) neq[n] = 0;
+      int count = 0;
+      for (int m = 0; m < 27; ++m) {
+        if (m == D3Q27::rest) continue;
+        const int xn = x + D3Q27::cx(m), yn = y + D3Q27::cy(m), zn = z + D3Q27::cz(m);
+        if (xn < 0 || yn < 0 || zn < 0 || xn >= box.nx || yn >= box.ny || zn >= box.nz) continue;
+        const int cn = box.index(xn, yn, zn);
+        if ((newMask(cn) & (solidBit | uncoveredBit)) || (oldMask(cn) & solidBit)) continue;
+        double rho = 1, j[3] = {0, 0, 0};
+        for (int n = 0; n < 27; ++n) {
+          const double v = f(cn, n);
+          rho += v;
+          j[0] += D3Q27::cx(n) * v;
+          j[1] += D3Q27::cy(n) * v;
+          j[2] += D3Q27::cz(n) * v;
+        }
+        const double u[3] = {j[0] / rho, j[1] / rho, j[2] / rho};
+        for (int n = 0; n < 27; ++n) neq[n] += double(f(cn, n)) - equilibriumDeviation(n, rho, u);
+        rhoSum += rho;
+        ++count;
+      }
+      const double rho = count > 0 ? rhoSum / count : 1.0;
+      for (int n = 0; n < 27; ++n) f(c, n) = T(equilibriumDeviation(n, rho, uw) + (count > 0 ? neq[n] / count : 0.0));
+      newMask(c) = std::uint8_t(newMask(c) & ~uncoveredBit);
+      for (int d = 0; d < 3; ++d) dp[d] = -rho * uw[d];
+    } else {
+      return;
+    }
+    acc[0] += dp[0];
+    acc[1] += dp[1];
+    acc[2] += dp[2];
+    acc[3] += r[1] * dp[2] - r[2] * dp[1];
+    acc[4] += r[2] * dp[0] - r[0] * dp[2];
+    acc[5] += r[0] * dp[1] - r[1] * dp[0];
+  }
+};
+
+/// Refills uncovered cells of `band` ([lo, hi) cell indices) and returns the momentum
+/// exchanged with the body (force[3], moment[3] about motion.origin, lattice units per step).
+template <class T, class ExecSpace>
+void coverUncover(const ExecSpace& space, PdfField<T, typename ExecSpace::memory_space>& a,
+                  const Kokkos::View<const std::uint8_t*, typename ExecSpace::memory_space>& oldMask,
+                  const Kokkos::View<std::uint8_t*, typename ExecSpace::memory_space>& newMask,
+                  std::uint8_t solidBit, std::uint8_t uncoveredBit, const RigidVelocity& motion, const int lo[3],
+                  const int hi[3], double loads[6]) {
+  CoverUncoverKernel<T, typename ExecSpace::memory_space> k{
+      6, a.f, a.box, oldMask, newMask, solidBit, uncoveredBit, motion,
+      {lo[0], lo[1], lo[2]}, {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}};
+  const int n = k.ext[0] * k.ext[1] * k.ext[2];
+  for (int d = 0; d < 6; ++d) loads[d] = 0;
+  if (n <= 0) return;
+  Kokkos::View<double*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>> res(loads, 6);
+  Kokkos::parallel_reduce("wingbeat::CoverUncover", Kokkos::RangePolicy<ExecSpace>(space, 0, n), k, res);
+}
+
+}  // namespace wingbeat::kernels
