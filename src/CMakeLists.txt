@@ -11,12 +11,13 @@ add_library(wingbeat_core STATIC
   validate/TaylorGreenValidation.cpp
   validate/PoiseuilleValidation.cpp
   validate/CouetteOffsetValidation.cpp
+  validate/SphereValidation.cpp
   bench/StreamTriad.cpp
   bench/LatticeBench.cpp)
 # grid refinement sources (issue "Nested refined grids") are globbed so they can be added alone
 file(GLOB WINGBEAT_REFINEMENT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/refinement/*.cpp)
 target_sources(wingbeat_core PRIVATE ${WINGBEAT_REFINEMENT_SOURCES})
-target_link_libraries(wingbeat_core PUBLIC wingbeat_kernels fmt::fmt tomlplusplus::tomlplusplus
+target_link_libraries(wingbeat_core PUBLIC wingbeat_kernels wingbeat_geometry fmt::fmt tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json)
 
 add_executable(wingbeat main.cpp)

@@ -3,12 +3,14 @@
 
 namespace wingbeat::validate {
 
-std::vector<std::string> caseNames() { return {"taylor-green", "poiseuille", "couette-offset"}; }
+std::vector<std::string> caseNames() { return {"taylor-green", "poiseuille", "couette-offset", "sphere-drag", "rotating-sphere"}; }
 
 Report run(const std::string& name, const Options& opt) {
   if (name == "taylor-green") return taylorGreen(opt);
   if (name == "poiseuille") return poiseuille(opt);
   if (name == "couette-offset") return couetteOffset(opt);
+  if (name == "sphere-drag") return sphereDrag(opt);
+  if (name == "rotating-sphere") return rotatingSphere(opt);
   std::string known;
   for (const auto& n : caseNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown validation case '" + name + "' (known: " + known + ")");

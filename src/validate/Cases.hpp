@@ -20,5 +20,7 @@ Report run(const std::string& name, const Options& opt);
 Report taylorGreen(const Options& opt);
 Report poiseuille(const Options& opt);
 Report couetteOffset(const Options& opt);
+Report sphereDrag(const Options& opt);
+Report rotatingSphere(const Options& opt);
 
 }  // namespace wingbeat::validate

@@ -1,0 +1,308 @@
+// Implements: a static hierarchy of L nested blocks (1 <= L <= 6), level l+1 refining a box of
+// whole level-l cells by 2 in space and time, advanced by recursive sub-cycling (one step of
+// level l = explode into l+1, two steps of l+1, own bulk step, coalesce; Rohde et al. 2006, see
+// kernels/refinement/InterfaceKernels.hpp), with the relaxation rate of each level from
+// tauForLevel (acoustic scaling, kernels/refinement/LevelScaling.hpp). Level 0 carries the face
+// boundaries (kernels/WallBoundary.hpp) and an optional sponge (kernels/refinement/Sponge.hpp).
+// Each level owns its two PdfFields (A-B pull) and runs the project's bulk streamCollide over
+// its whole block; the interface kernels then overwrite the ghost ring (stream only) and the
+// coarse ring (re-gathered, re-collided). Hooks: after every finest-level step and after every
+// coarse (level-0) step, host std::function.
+// Memory per level: 2 x 27 sizeof(T) per block cell + 4 B per listed ghost/ring/wall cell
+// (+ 4 + sizeof(T) per sponge cell). Work per coarse step: 2^l block-cell updates of level l,
+// plus the re-collided ring and wall cells. Units: lattice (each level in its own units;
+// positions for initialisation in level-0 cell units, level-0 cell i centred at i).
+// Test: tests/kernels/test_RefinementKernels.cpp, tests/validation/test_RefinementTaylorGreen.cpp
+#pragma once
+#include <Kokkos_Core.hpp>
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+#include "kernels/Macroscopic.hpp"
+#include "kernels/StreamCollide.hpp"
+#include "kernels/WallBoundary.hpp"
+#include "kernels/collision/Registry.hpp"
+#include "kernels/refinement/InterfaceKernels.hpp"
+#include "kernels/refinement/LevelScaling.hpp"
+#include "kernels/refinement/Sponge.hpp"
+
+namespace wingbeat::kernels::refinement {
+
+/// One level's active region. Level 0: n = the whole block, origin ignored. Level l > 0:
+/// origin = first covered cell in level-(l-1) active coordinates, n = active cells of level l
+/// (even, = 2 x the covered extent). Gap rule: origin >= 2 and origin + n/2 + 2 <= n_parent.
+struct LevelBox {
+  int origin[3] = {0, 0, 0};
+  int n[3] = {1, 1, 1};
+};
+
+struct HierarchySpec {
+  std::vector<LevelBox> levels;  ///< coarsest first
+  FaceSet faces;                 ///< faces of level 0
+  SpongeSpec sponge;             ///< on level 0
+  CollisionKind collision = CollisionKind::Cumulant;
+  double tau0 = 0.8;             ///< relaxation time of level 0
+  double omegaBulk = 1.0;        ///< bulk rate, same on every level (cumulant)
+};
+
+struct LevelStats {
+  int level = 0;
+  std::int64_t blockCells = 0;   ///< cells stored (active + ghost ring)
+  std::int64_t activeCells = 0;  ///< cells of the level's active region
+  std::int64_t ownCells = 0;     ///< active cells not covered by a finer level
+  std::int64_t bytes = 0;        ///< PDF copies + cell lists
+  std::int64_t updatesPerCoarseStep = 0;  ///< bulk + re-collided cell updates per level-0 step
+  double tau = 0;
+};
+
+template <class T, class ExecSpace = Kokkos::DefaultExecutionSpace>
+class GridHierarchy {
+ public:
+  using mem_space = typename ExecSpace::memory_space;
+  using field_type = PdfField<T, mem_space>;
+  using IndexView = Kokkos::View<int*, mem_space>;
+  static constexpr int maxLevels = 6;
+
+  explicit GridHierarchy(const HierarchySpec& spec) : spec_(spec) {
+    const int L = int(spec.levels.size());
+    if (L < 1 || L > maxLevels) throw std::invalid_argument("GridHierarchy: 1 to 6 levels");
+    levels_.resize(L);
+    for (int l = 0; l < L; ++l) {
+      Level& v = levels_[l];
+      const LevelBox& lb = spec.levels[l];
+      v.pad = l == 0 ? 0 : Nest::ghost;
+      v.block = Box{lb.n[0] + 2 * v.pad, lb.n[1] + 2 * v.pad, lb.n[2] + 2 * v.pad};
+      for (int a = 0; a < 3; ++a) {
+        if (lb.n[a] < 1 || (l > 0 && (lb.n[a] % 2 != 0 || lb.n[a] < 2)))
+          throw std::invalid_argument("GridHierarchy: level " + std::to_string(l) + " needs an even extent >= 2");
+        if (l > 0) {
+          const int np = spec.levels[l - 1].n[a];
+          if (lb.origin[a] < 2 || lb.origin[a] + lb.n[a] / 2 + 2 > np)
+            throw std::invalid_argument("GridHierarchy: level " + std::to_string(l) +
+                                        " must lie 2 parent cells inside its parent (axis " + std::to_string(a) + ")");
+          if (l == 1 && spec.sponge.cells > 0 && (lb.origin[a] - 1 < spec.sponge.cells + 1 ||
+                                                  lb.origin[a] + lb.n[a] / 2 + 1 > np - spec.sponge.cells - 1))
+            throw std::invalid_argument("GridHierarchy: level 1 overlaps the sponge layer");
+        }
+      }
+      v.a = field_type("wingbeat::refinement::pdfA", v.block);
+      v.b = field_type("wingbeat::refinement::pdfB", v.block);
+      v.tau = tauForLevel(spec.tau0, l);
+      v.params.omega = T(1.0 / v.tau);
+      v.params.omegaBulk = T(spec.omegaBulk);
+      v.origin0[0] = v.origin0[1] = v.origin0[2] = 0.0;
+      if (l > 0) {
+        for (int a = 0; a < 3; ++a)
+          v.origin0[a] = levels_[l - 1].origin0[a] + std::ldexp(double(lb.origin[a]), -(l - 1));
+        v.ghost = toDevice("wingbeat::refinement::ghostCells", ghostCells(v.block));
+      }
+    }
+    for (int l = 0; l + 1 < L; ++l) {
+      Level& v = levels_[l];
+      for (int a = 0; a < 3; ++a) {
+        v.nest.lo[a] = v.pad + spec.levels[l + 1].origin[a];
+        v.nest.nc[a] = spec.levels[l + 1].n[a] / 2;
+      }
+      v.ring = toDevice("wingbeat::refinement::ringCells", ringCells(v.block, v.nest));
+    }
+    levels_[0].walls = toDevice("wingbeat::refinement::wallCells", wallCells(levels_[0].block, spec.faces));
+    std::vector<int> sc;
+    std::vector<double> sg;
+    spongeCells(levels_[0].block, spec.faces, spec.sponge, sc, sg);
+    sponge_ = toDevice("wingbeat::refinement::spongeCells", sc);
+    spongeSigma_ = Kokkos::View<T*, mem_space>("wingbeat::refinement::spongeSigma", sg.size());
+    auto h = Kokkos::create_mirror_view(spongeSigma_);
+    for (std::size_t i = 0; i < sg.size(); ++i) h(i) = T(sg[i]);
+    Kokkos::deep_copy(spongeSigma_, h);
+  }
+
+  int levels() const { return int(levels_.size()); }
+  int finest() const { return levels() - 1; }
+  /// Block of level l (active region plus, for l > 0, a ghost ring of Nest::ghost cells).
+  const Box& block(int l) const { return levels_[l].block; }
+  /// Offset of the active region inside the block (0 on level 0, Nest::ghost otherwise).
+  int pad(int l) const { return levels_[l].pad; }
+  const LevelBox& levelBox(int l) const { return spec_.levels[l]; }
+  double tau(int l) const { return levels_[l].tau; }
+  CollisionParams<T>& params(int l) { return levels_[l].params; }
+  /// Current (post-collision) state of level l.
+  field_type& state(int l) { return levels_[l].a; }
+  const field_type& state(int l) const { return levels_[l].a; }
+  /// Active-region cell (x, y, z) of level l covered by level l+1?
+  bool covered(int l, int x, int y, int z) const {
+    return l + 1 < levels() && levels_[l].nest.covered(x + pad(l), y + pad(l), z + pad(l));
+  }
+  /// Centre of block cell (bx, by, bz) of level l in level-0 cell units.
+  void cellCentre(int l, int bx, int by, int bz, double pos[3]) const {
+    const int b[3] = {bx, by, bz};
+    for (int a = 0; a < 3; ++a)
+      pos[a] = levels_[l].origin0[a] + std::ldexp(b[a] - pad(l) + 0.5, -l) - 0.5;
+  }
+
+  /// Hooks: afterFinestStep(k) after the k-th finest step (k = 1, 2, ...; coarser levels are
+  /// mid-step then); afterCoarseStep(k) after the k-th level-0 step (all levels at one time).
+  std::function<void(std::int64_t)> afterFinestStep, afterCoarseStep;
+
+  /// One level-0 step = 2^(L-1) finest steps. Does not fence.
+  void step() {
+    stepLevel(0);
+    ++coarseSteps_;
+    if (afterCoarseStep) afterCoarseStep(coarseSteps_);
+  }
+  std::int64_t coarseSteps() const { return coarseSteps_; }
+  std::int64_t finestSteps() const { return finestSteps_; }
+
+  /// Total mass in level-0 volume units, sum over levels of 8^-l sum_{own cells} (1 + drho).
+  double totalMass() const {
+    double m = 0;
+    for (int l = 0; l < levels(); ++l) {
+      const Level& v = levels_[l];
+      const LevelBox& lb = spec_.levels[l];
+      UncoveredMass<T, mem_space> k{v.a.f, v.block, v.nest, l + 1 < levels()};
+      double s = 0;
+      Kokkos::parallel_reduce("wingbeat::refinement::UncoveredMass",
+                              Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3>>(
+                                  space_, {v.pad, v.pad, v.pad}, {v.pad + lb.n[0], v.pad + lb.n[1], v.pad + lb.n[2]}),
+                              k, s);
+      m += std::ldexp(s + double(stats(l).ownCells), -3 * l);
+    }
+    return m;
+  }
+
+  /// Initialise every block cell of every level from a host function of the position (level-0
+  /// cell units): field(pos, rho, u[3], grad[9]) with grad du_a/dx_b (index 3a+b) per level-0
+  /// cell; velocities are the same on all levels, gradients are converted to level units.
+  template <class F>
+  void initialise(F&& field) {
+    for (int l = 0; l < levels(); ++l) {
+      Level& v = levels_[l];
+      MacroFields<mem_space> m(v.block.cells(), true);
+      auto rho = Kokkos::create_mirror_view(m.rho);
+      auto u = Kokkos::create_mirror_view(m.u);
+      auto g = Kokkos::create_mirror_view(m.gradU);
+      for (int z = 0; z < v.block.nz; ++z)
+        for (int y = 0; y < v.block.ny; ++y)
+          for (int x = 0; x < v.block.nx; ++x) {
+            const int c = v.block.index(x, y, z);
+            double pos[3], r = 1, uu[3] = {0, 0, 0}, gg[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+            cellCentre(l, x, y, z, pos);
+            field(pos, r, uu, gg);
+            rho(c) = r;
+            for (int d = 0; d < 3; ++d) u(c, d) = uu[d];
+            for (int d = 0; d < 9; ++d) g(c, d) = std::ldexp(gg[d], -l);
+          }
+      Kokkos::deep_copy(m.rho, rho);
+      Kokkos::deep_copy(m.u, u);
+      Kokkos::deep_copy(m.gradU, g);
+      initFromMacro<T>(space_, v.a, m, v.tau);
+      Kokkos::deep_copy(space_, v.b.storage, v.a.storage);
+    }
+    space_.fence();
+  }
+
+  LevelStats stats(int l) const {
+    const Level& v = levels_[l];
+    const LevelBox& lb = spec_.levels[l];
+    LevelStats s;
+    s.level = l;
+    s.tau = v.tau;
+    s.blockCells = v.block.cells();
+    s.activeCells = std::int64_t(lb.n[0]) * lb.n[1] * lb.n[2];
+    s.ownCells = s.activeCells;
+    if (l + 1 < levels()) s.ownCells -= std::int64_t(v.nest.nc[0]) * v.nest.nc[1] * v.nest.nc[2];
+    const std::int64_t lists = v.ghost.extent(0) + v.ring.extent(0) + v.walls.extent(0) +
+                               (l == 0 ? sponge_.extent(0) : 0);
+    s.bytes = 2 * std::int64_t(v.a.storage.extent(0)) * sizeof(T) + 4 * lists +
+              (l == 0 ? std::int64_t(spongeSigma_.extent(0) * sizeof(T)) : 0);
+    s.updatesPerCoarseStep = (std::int64_t(1) << l) * (s.blockCells + std::int64_t(v.ring.extent(0) + v.walls.extent(0)));
+    return s;
+  }
+
+  void fence() const { space_.fence(); }
+  const ExecSpace& space() const { return space_; }
+
+ private:
+  struct Level {
+    Box block;
+    int pad = 0;
+    double tau = 0.5, origin0[3] = {0, 0, 0};
+    CollisionParams<T> params;
+    field_type a, b;
+    Nest nest;          // where level l+1 sits (if any)
+    IndexView ghost;    // own ghost ring (l > 0)
+    IndexView ring;     // coarse ring of level l+1 (if any)
+    IndexView walls;    // level 0 wall-face cells
+  };
+
+  static IndexView toDevice(const std::string& label, const std::vector<int>& host) {
+    IndexView v(label, host.size());
+    auto h = Kokkos::create_mirror_view(v);
+    for (std::size_t i = 0; i < host.size(); ++i) h(i) = host[i];
+    Kokkos::deep_copy(v, h);
+    return v;
+  }
+
+  void stepLevel(int l) {
+    Level& v = levels_[l];
+    const bool child = l + 1 < levels();
+    if (child) {
+      Level& f = levels_[l + 1];
+      Explode<T, mem_space> ex{v.a.f, f.a.f, f.ghost, v.block, f.block, v.nest};
+      Kokkos::parallel_for("wingbeat::refinement::Explode", Kokkos::RangePolicy<ExecSpace>(space_, 0, f.ghost.extent(0)), ex);
+      stepLevel(l + 1);
+      stepLevel(l + 1);
+    }
+    withCollision(spec_.collision, [&](auto op) {
+      using Op = decltype(op);
+      streamCollide<T, Op>(space_, v.a, v.b, v.params);
+      if (l == 0 && v.walls.extent(0) > 0) {
+        WallStreamCollide<T, Op, mem_space> k{v.a.f, v.b.f, v.walls, v.block, {}, {}, v.params};
+        for (int face = 0; face < 6; ++face) {
+          k.wall[face] = int(spec_.faces.kind[face]);
+          for (int d = 0; d < 3; ++d) k.uw[face][d] = T(spec_.faces.velocity[face][d]);
+        }
+        Kokkos::parallel_for(std::string("wingbeat::WallStreamCollide<") + Op::name + ">",
+                             Kokkos::RangePolicy<ExecSpace>(space_, 0, v.walls.extent(0)), k);
+      }
+      if (l > 0) {
+        GhostStream<T, mem_space> gs{v.a.f, v.b.f, v.ghost, v.block};
+        Kokkos::parallel_for("wingbeat::refinement::GhostStream", Kokkos::RangePolicy<ExecSpace>(space_, 0, v.ghost.extent(0)), gs);
+      }
+      if (child) {
+        Level& f = levels_[l + 1];
+        CoalesceCollide<T, Op, mem_space> cc{v.a.f, v.b.f, f.a.f, v.ring, v.block, f.block, v.nest, v.params};
+        Kokkos::parallel_for(std::string("wingbeat::refinement::CoalesceCollide<") + Op::name + ">",
+                             Kokkos::RangePolicy<ExecSpace>(space_, 0, v.ring.extent(0)), cc);
+        Restrict<T, mem_space> rs{f.a.f, v.b.f, v.block, f.block, v.nest};
+        const int* lo = v.nest.lo;
+        const int* nc = v.nest.nc;
+        Kokkos::parallel_for("wingbeat::refinement::Restrict",
+                             Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3>>(
+                                 space_, {lo[0], lo[1], lo[2]}, {lo[0] + nc[0], lo[1] + nc[1], lo[2] + nc[2]}),
+                             rs);
+      }
+    });
+    std::swap(v.a, v.b);
+    if (l == 0 && sponge_.extent(0) > 0) {
+      SpongeRelax<T, mem_space> sr{v.a.f, sponge_, spongeSigma_,
+                                   {T(spec_.sponge.velocity[0]), T(spec_.sponge.velocity[1]), T(spec_.sponge.velocity[2])}};
+      Kokkos::parallel_for("wingbeat::refinement::Sponge", Kokkos::RangePolicy<ExecSpace>(space_, 0, sponge_.extent(0)), sr);
+    }
+    if (l == finest()) {
+      ++finestSteps_;
+      if (afterFinestStep) afterFinestStep(finestSteps_);
+    }
+  }
+
+  HierarchySpec spec_;
+  ExecSpace space_{};
+  std::vector<Level> levels_;
+  IndexView sponge_;
+  Kokkos::View<T*, mem_space> spongeSigma_;
+  std::int64_t coarseSteps_ = 0, finestSteps_ = 0;
+};
+
+}  // namespace wingbeat::kernels::refinement

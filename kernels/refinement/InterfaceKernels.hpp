@@ -1,0 +1,189 @@
+// Implements: the coarse-fine interface of static nested grids (factor 2 in space and time),
+// in the volumetric, mass-conservative form of Rohde, Kandhai, Derksen & van den Akker (2006),
+// "A generic, mass conservative local grid refinement technique for lattice-Boltzmann
+// schemes", Int. J. Numer. Meth. Fluids 51:439-468: a population f_i of a cell is the mass
+// moving with c_i in that cell's volume; a coarse cell is the union of its 8 children.
+//
+// Geometry (per coarse/fine pair): the fine level's active region F is a box of whole coarse
+// cells; the fine block adds a ghost ring G of 2 fine cells (= one coarse cell) around F.
+// The coarse cells under G form the coarse ring R; those under F are "covered".
+// One coarse step t -> t+1 (populations exchanged as populations, no moment rescaling):
+//  1. Explode: every ghost cell g gets the post-collision populations of its coarse parent
+//     at t, f_i(g) = f_i(parent(g)) (uniform over the 8 children: mass f_i V_c = 8 f_i V_f).
+//  2. Two fine steps: F cells stream and collide as usual; G cells only stream (GhostStream),
+//     so an exploded packet flies uncollided for one coarse step (2 fine steps, 2 fine cells)
+//     and enters F at the fine time it reaches it; fine packets leaving F are carried in G.
+//  3. Coalesce: a coarse ring cell Y gathers direction i from X = Y - c_i: if X lies in F u R
+//     (the fine block's footprint) the packet was transported on the fine level and
+//     f_i(Y) = 1/8 sum_{children y of Y} f_i(y, t+1) (coalescence); otherwise the coarse value
+//     f_i(X, t). Then Y is collided with the coarse rate (CoalesceCollide).
+// Every packet is transported on exactly one level, so total mass sum_C f V_c + sum_F f V_f is
+// conserved to round-off (tests/kernels/test_RefinementKernels.cpp checks it). Covered coarse
+// cells are never read by the scheme; Restrict overwrites them with the mean of their children
+// for output only. Required gap: F dilated by 2 coarse cells lies in the coarse active region.
+// Units: lattice. Test: tests/kernels/test_RefinementKernels.cpp
+#pragma once
+#include <Kokkos_Core.hpp>
+#include <vector>
+#include "kernels/D3Q27.hpp"
+#include "kernels/PdfField.hpp"
+#include "kernels/StreamCollide.hpp"
+#include "kernels/Unroll.hpp"
+#include "kernels/collision/CollisionParams.hpp"
+
+namespace wingbeat::kernels::refinement {
+
+/// Where a fine block sits in its coarse block. lo: coarse block coordinate of the first
+/// covered cell; nc: covered extent in coarse cells. The fine block has 2 nc + 4 cells per axis
+/// (ghost ring of 2); fine block coordinate b lies in coarse cell lo - 1 + floor(b / 2).
+struct Nest {
+  int lo[3] = {0, 0, 0};
+  int nc[3] = {1, 1, 1};
+  static constexpr int ghost = 2;  ///< ghost cells per side of a fine block
+
+  KOKKOS_INLINE_FUNCTION int parentOf(int b, int axis) const { return lo[axis] - 1 + b / 2; }
+  /// First fine block coordinate of the children of coarse coordinate p.
+  KOKKOS_INLINE_FUNCTION int firstChild(int p, int axis) const { return 2 * (p - lo[axis] + 1); }
+  /// Coarse coordinate inside the fine block's footprint F u R.
+  KOKKOS_INLINE_FUNCTION bool inFootprint(int x, int y, int z) const {
+    return x >= lo[0] - 1 && x <= lo[0] + nc[0] && y >= lo[1] - 1 && y <= lo[1] + nc[1] && z >= lo[2] - 1 &&
+           z <= lo[2] + nc[2];
+  }
+  KOKKOS_INLINE_FUNCTION bool covered(int x, int y, int z) const {
+    return x >= lo[0] && x < lo[0] + nc[0] && y >= lo[1] && y < lo[1] + nc[1] && z >= lo[2] && z < lo[2] + nc[2];
+  }
+  Box fineBlock() const { return Box{2 * nc[0] + 2 * ghost, 2 * nc[1] + 2 * ghost, 2 * nc[2] + 2 * ghost}; }
+};
+
+/// Fine ghost-ring cells (fine block indices), host list built once at set-up.
+inline std::vector<int> ghostCells(const Box& fine) {
+  std::vector<int> out;
+  const int g = Nest::ghost;
+  for (int z = 0; z < fine.nz; ++z)
+    for (int y = 0; y < fine.ny; ++y)
+      for (int x = 0; x < fine.nx; ++x)
+        if (x < g || y < g || z < g || x >= fine.nx - g || y >= fine.ny - g || z >= fine.nz - g)
+          out.push_back(fine.index(x, y, z));
+  return out;
+}
+
+/// Coarse ring cells R (coarse block indices), host list built once at set-up.
+inline std::vector<int> ringCells(const Box& coarse, const Nest& nest) {
+  std::vector<int> out;
+  for (int z = nest.lo[2] - 1; z <= nest.lo[2] + nest.nc[2]; ++z)
+    for (int y = nest.lo[1] - 1; y <= nest.lo[1] + nest.nc[1]; ++y)
+      for (int x = nest.lo[0] - 1; x <= nest.lo[0] + nest.nc[0]; ++x)
+        if (!nest.covered(x, y, z)) out.push_back(coarse.index(x, y, z));
+  return out;
+}
+
+/// Step 1: f_i(g) = f_i(parent(g)) for every ghost cell g, all 27 directions.
+template <class T, class MemSpace>
+struct Explode {
+  using view_type = typename PdfField<T, MemSpace>::view_type;
+  view_type coarse, fine;  // coarse post-collision state at t (read); fine current state (written)
+  Kokkos::View<const int*, MemSpace> ghost;
+  Box coarseBox, fineBox;
+  Nest nest;
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    const int g = ghost(i);
+    const int x = g % fineBox.nx, y = (g / fineBox.nx) % fineBox.ny, z = g / (fineBox.nx * fineBox.ny);
+    const int p = coarseBox.index(nest.parentOf(x, 0), nest.parentOf(y, 1), nest.parentOf(z, 2));
+    WINGBEAT_UNROLL
+    for (int n = 0; n < 27; ++n) fine(g, n) = coarse(p, n);
+  }
+};
+
+/// Step 2 (ghost part): pure streaming of the ghost cells, dst(g) = src(g - c_i), no collision.
+/// Sources outside the block wrap; those values are never used (see the header).
+template <class T, class MemSpace>
+struct GhostStream {
+  using view_type = typename PdfField<T, MemSpace>::view_type;
+  view_type src, dst;
+  Kokkos::View<const int*, MemSpace> ghost;
+  Box box;
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    const int g = ghost(i);
+    const int x = g % box.nx, y = (g / box.nx) % box.ny, z = g / (box.nx * box.ny);
+    WINGBEAT_UNROLL
+    for (int n = 0; n < 27; ++n)
+      dst(g, n) = src(box.index(wrapIndex(x - D3Q27::cx(n), box.nx), wrapIndex(y - D3Q27::cy(n), box.ny),
+                                wrapIndex(z - D3Q27::cz(n), box.nz)),
+                      n);
+  }
+};
+
+/// Step 3: re-gather the coarse ring cells (coalescence from the fine block where the packet
+/// travelled there, coarse pull elsewhere) and collide them with the coarse rate.
+template <class T, class Op, class MemSpace>
+struct CoalesceCollide {
+  using view_type = typename PdfField<T, MemSpace>::view_type;
+  view_type coarseSrc, coarseDst;  // coarse state at t (read), at t+1 (written)
+  view_type fine;                  // fine state at t+1 (read)
+  Kokkos::View<const int*, MemSpace> ring;
+  Box coarseBox, fineBox;
+  Nest nest;
+  CollisionParams<T> params;
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    const int c = ring(i);
+    const int x = c % coarseBox.nx, y = (c / coarseBox.nx) % coarseBox.ny, z = c / (coarseBox.nx * coarseBox.ny);
+    const int bx = nest.firstChild(x, 0), by = nest.firstChild(y, 1), bz = nest.firstChild(z, 2);
+    T f[27];
+    WINGBEAT_UNROLL
+    for (int n = 0; n < 27; ++n) {
+      const int xs = x - D3Q27::cx(n), ys = y - D3Q27::cy(n), zs = z - D3Q27::cz(n);
+      if (nest.inFootprint(xs, ys, zs)) {
+        T s = T(0);
+        for (int dz = 0; dz < 2; ++dz)
+          for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx) s += fine(fineBox.index(bx + dx, by + dy, bz + dz), n);
+        f[n] = T(0.125) * s;
+      } else {
+        f[n] = coarseSrc(coarseBox.index(wrapIndex(xs, coarseBox.nx), wrapIndex(ys, coarseBox.ny),
+                                         wrapIndex(zs, coarseBox.nz)),
+                         n);
+      }
+    }
+    Op::template collide<T, T>(f, params);
+    WINGBEAT_UNROLL
+    for (int n = 0; n < 27; ++n) coarseDst(c, n) = f[n];
+  }
+};
+
+/// Output only: covered coarse cells = mean of their 8 children (fine state at t+1).
+template <class T, class MemSpace>
+struct Restrict {
+  using view_type = typename PdfField<T, MemSpace>::view_type;
+  view_type fine, coarse;
+  Box coarseBox, fineBox;
+  Nest nest;
+  KOKKOS_INLINE_FUNCTION void operator()(int x, int y, int z) const {
+    const int bx = nest.firstChild(x, 0), by = nest.firstChild(y, 1), bz = nest.firstChild(z, 2);
+    const int c = coarseBox.index(x, y, z);
+    for (int n = 0; n < 27; ++n) {
+      T s = T(0);
+      for (int dz = 0; dz < 2; ++dz)
+        for (int dy = 0; dy < 2; ++dy)
+          for (int dx = 0; dx < 2; ++dx) s += fine(fineBox.index(bx + dx, by + dy, bz + dz), n);
+      coarse(c, n) = T(0.125) * s;
+    }
+  }
+};
+
+/// Sum of drho = sum_i f~_i over the cells of [lo, hi) not covered by `nest` (if hasNest).
+template <class T, class MemSpace>
+struct UncoveredMass {
+  typename PdfField<T, MemSpace>::view_type f;
+  Box box;
+  Nest nest;
+  bool hasNest;
+  KOKKOS_INLINE_FUNCTION void operator()(int x, int y, int z, double& acc) const {
+    if (hasNest && nest.covered(x, y, z)) return;
+    const int c = box.index(x, y, z);
+    double s = 0;
+    for (int n = 0; n < 27; ++n) s += double(f(c, n));
+    acc += s;
+  }
+};
+
+}  // namespace wingbeat::kernels::refinement

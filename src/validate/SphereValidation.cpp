@@ -1,0 +1,150 @@
+// Implements: `wingbeat validate sphere-drag` (VALIDATION.md B.4: steady drag at Re = 20,
+// 50, 100, 200 against the Clift-Grace-Weber correlation C_D = 24/Re (1 + 0.1935 Re^0.6305))
+// and `wingbeat validate rotating-sphere` (B.5: Stokes torque T = 8 pi mu a^3 Omega).
+// Uniform grid; sphere drag: velocity inlet at x-, zero-gradient outflow at x+, periodic
+// sides (blockage pi D^2 / (4 W^2) reported); rotating sphere: periodic box, images add
+// O((a/L)^3). Both in lattice units (rho = 1, dx = dt = 1 mapped to SI 1 m, 1 s).
+#include <fmt/format.h>
+#include <chrono>
+#include <cmath>
+#include "src/BodyFlow.hpp"
+#include "src/Precision.hpp"
+#include "src/validate/Cases.hpp"
+
+namespace wingbeat::validate {
+namespace {
+
+using Exec = Kokkos::DefaultExecutionSpace;
+constexpr double kPi = 3.14159265358979323846;
+
+geometry::LatticeFrame unitFrame(int nx, int ny, int nz) {
+  geometry::LatticeFrame f;
+  f.dx_m = 1.0;
+  f.dt_s = 1.0;
+  f.box = kernels::Box{nx, ny, nz};
+  return f;
+}
+
+struct DragResult {
+  double cd = 0, drift = 0, blockage = 0;
+  std::int64_t steps = 0;
+  std::int64_t cells = 0;
+  double mlups = 0;
+};
+
+template <class T>
+DragResult sphereDrag(double re, double d, double u, int lengthD, int widthD, double convectiveTimes,
+                      kernels::CollisionKind coll) {
+  const int nx = int(std::lround(lengthD * d)), ny = int(std::lround(widthD * d)), nz = ny;
+  const double nu = u * d / re, tau = 3 * nu + 0.5;
+  kernels::FaceSet faces;
+  faces.kind[0] = kernels::FaceKind::VelocityInlet;
+  faces.velocity[0][0] = u;
+  faces.kind[1] = kernels::FaceKind::Outflow;
+  // centre a third of the way downstream, off the lattice symmetry planes
+  const Eigen::Vector3d centre(nx / 3.0 + 0.31, ny / 2.0 + 0.17, nz / 2.0 - 0.23);
+  BodySpec sphere{geometry::Shape::sphere(Eigen::Vector3d::Zero(), d / 2),
+                  [centre](double) { return geometry::RigidMotion(geometry::Pose{Eigen::Matrix3d::Identity(), centre}); }};
+  BodyFlow<T, Exec> flow(unitFrame(nx, ny, nz), faces, coll, tau, 1.0, {sphere});
+  flow.initialiseUniform(Eigen::Vector3d(u, 0, 0));
+  const std::int64_t steps = std::int64_t(convectiveTimes * d / u);
+  const double norm = 0.5 * u * u * kPi * d * d / 4;
+  double sumLate = 0, sumMid = 0;
+  std::int64_t nLate = 0, nMid = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::int64_t s = 0; s < steps; ++s) {
+    flow.step();
+    const double fx = flow.loads()[0].force_N[0];
+    if (!std::isfinite(fx)) throw std::runtime_error("sphere-drag diverged");
+    if (s >= steps * 8 / 10) { sumLate += fx; ++nLate; }
+    else if (s >= steps * 6 / 10) { sumMid += fx; ++nMid; }
+  }
+  flow.lattice().fence();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  DragResult r;
+  r.cd = sumLate / nLate / norm;
+  r.drift = (sumLate / nLate - sumMid / nMid) / (sumLate / nLate);
+  r.blockage = kPi * d * d / 4 / (double(ny) * nz);
+  r.steps = steps;
+  r.cells = std::int64_t(nx) * ny * nz;
+  r.mlups = double(r.cells) * steps / wall / 1e6;
+  return r;
+}
+
+template <class T>
+double rotatingSphereTorqueRatio(double a, int box, double uEq, double tau, double diffusionTimes,
+                                 kernels::CollisionKind coll, std::int64_t& stepsOut) {
+  const double omega = uEq / a, nu = (tau - 0.5) / 3;
+  const Eigen::Vector3d centre(box / 2.0 + 0.21, box / 2.0 - 0.13, box / 2.0 + 0.37);
+  const Eigen::Vector3d axis = Eigen::Vector3d(1, 2, 3).normalized();  // not a lattice axis
+  BodySpec s{geometry::Shape::sphere(Eigen::Vector3d::Zero(), a), [centre, axis, omega](double) {
+               return geometry::RigidMotion(geometry::Pose{Eigen::Matrix3d::Identity(), centre}, Eigen::Vector3d::Zero(),
+                                            omega * axis);
+             }};
+  BodyFlow<T, Exec> flow(unitFrame(box, box, box), kernels::FaceSet{}, coll, tau, 1.0, {s});
+  flow.initialiseUniform(Eigen::Vector3d::Zero());
+  const std::int64_t steps = std::int64_t(diffusionTimes * box * box / nu);
+  stepsOut = steps;
+  double sum = 0;
+  std::int64_t n = 0;
+  for (std::int64_t k = 0; k < steps; ++k) {
+    flow.step();
+    if (k >= steps * 9 / 10) {
+      sum += flow.loads()[0].moment_Nm.dot(axis);
+      ++n;
+    }
+  }
+  const double stokes = 8 * kPi * nu * a * a * a * omega;  // rho = 1
+  return -(sum / n) / stokes;  // the fluid resists the rotation: torque on the body is -T
+}
+
+}  // namespace
+
+Report sphereDrag(const Options& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Report r;
+  r.caseName = "sphere-drag";
+  const auto coll = kernels::collisionFromName(opt.collision);
+  const double d = opt.quick ? 10 : 16;
+  const int lengthD = opt.quick ? 10 : 12, widthD = opt.quick ? 6 : 9;
+  const std::vector<double> res = opt.quick ? std::vector<double>{20} : std::vector<double>{20, 50, 100, 200};
+  for (double re : res) {
+    const double u = 0.05;
+    const double ct = opt.quick ? 20 : (re <= 50 ? 25 : 35);
+    const auto m = withPrecision(precisionFromName(opt.precision), [&](auto t) {
+      return sphereDrag<decltype(t)>(re, d, u, lengthD, widthD, ct, coll);
+    });
+    const double clift = 24 / re * (1 + 0.1935 * std::pow(re, 0.6305));
+    r.add(fmt::format("C_D@Re{:.0f}", re), m.cd, clift, opt.quick ? 0.10 : 0.05,
+          fmt::format("D={:.0f} cells, blockage {:.2f} %, drift {:.1e}", d, 100 * m.blockage, m.drift));
+    r.lines.push_back(fmt::format("Re={:3.0f}: C_D={:.4f} (Clift {:.4f}), grid {}x{}x{}, {} steps, tau={:.4f}, "
+                                  "late-average drift {:.2e}, {:.1f} MLUPS",
+                                  re, m.cd, clift, int(lengthD * d), int(widthD * d), int(widthD * d), m.steps,
+                                  3 * 0.05 * d / re + 0.5, m.drift, m.mlups));
+  }
+  r.grid = {{"D_cells", d}, {"length_D", lengthD}, {"width_D", widthD}, {"collision", opt.collision},
+            {"precision", opt.precision}, {"uniform", true}};
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+Report rotatingSphere(const Options& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Report r;
+  r.caseName = "rotating-sphere";
+  const auto coll = kernels::collisionFromName(opt.collision);
+  const double a = opt.quick ? 6 : 10;
+  const int box = opt.quick ? 40 : 64;
+  std::int64_t steps = 0;
+  const double ratio = withPrecision(precisionFromName(opt.precision), [&](auto t) {
+    return rotatingSphereTorqueRatio<decltype(t)>(a, box, 0.004, 0.8, opt.quick ? 0.2 : 0.3, coll, steps);
+  });
+  r.add("torque_ratio", ratio, 1.0, 0.03, fmt::format("a={:.0f} cells, box {}^3, Re=Omega a^2/nu={:.3f}", a, box,
+                                                     0.004 * a / ((0.8 - 0.5) / 3)));
+  r.lines.push_back(fmt::format("measured torque / Stokes 8 pi mu a^3 Omega = {:.4f} after {} steps", ratio, steps));
+  r.grid = {{"a_cells", a}, {"box", box}, {"collision", opt.collision}, {"precision", opt.precision}};
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace wingbeat::validate
