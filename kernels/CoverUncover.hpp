@@ -7,6 +7,10 @@
 //  - the momentum the fluid gains or loses in the process is charged to the body
 //    (Wen et al. 2014, J. Comput. Phys. 266): a covered node gives its momentum j to the
 //    body, an uncovered node takes rho u_w from it.
+// The same refill serves a node that a zero-thickness plate sweeps across (it changes side:
+// flagged uncovered but never solid): its old state belongs to the other side of the plate,
+// so it is rebuilt from neighbours on its new side only (`Connected` says whether the segment
+// to a neighbour is free of the surface), and the body is charged j_old - rho u_w.
 // Masks: bit `solidBit` marks solid cells; in the new mask `uncoveredBit` marks uncovered ones
 // (cleared here after the refill). Units: lattice. Test: tests/validation/test_MovingBodies.cpp
 #pragma once
@@ -37,7 +41,12 @@ KOKKOS_INLINE_FUNCTION double equilibriumDeviation(int n, double rho, const doub
   return D3Q27::w(n) * ((rho - 1.0) + rho * (3.0 * cu + 4.5 * cu * cu - 1.5 * usq));
 }
 
-template <class T, class MemSpace>
+/// Neighbour filter of the refill: every neighbour counts (closed bodies).
+struct AlwaysConnected {
+  KOKKOS_INLINE_FUNCTION bool operator()(int, int, int, int, int, int) const { return true; }
+};
+
+template <class T, class MemSpace, class Connected = AlwaysConnected>
 struct CoverUncoverKernel {
   using value_type = double[];
   using size_type = int;
@@ -49,6 +58,7 @@ struct CoverUncoverKernel {
   std::uint8_t solidBit, uncoveredBit;
   RigidVelocity motion;
   int lo[3], ext[3];
+  Connected connected;
 
   KOKKOS_INLINE_FUNCTION void init(double* v) const {
     for (int k = 0; k < 6; ++k) v[k] = 0;
@@ -85,6 +95,7 @@ struct CoverUncoverKernel {
         if (xn < 0 || yn < 0 || zn < 0 || xn >= box.nx || yn >= box.ny || zn >= box.nz) continue;
         const int cn = box.index(xn, yn, zn);
         if ((newMask(cn) & (solidBit | uncoveredBit)) || (oldMask(cn) & solidBit)) continue;
+        if (!connected(x, y, z, xn, yn, zn)) continue;
         double rho = 1, j[3] = {0, 0, 0};
         for (int n = 0; n < 27; ++n) {
           const double v = f(cn, n);
@@ -99,9 +110,16 @@ struct CoverUncoverKernel {
         ++count;
       }
       const double rho = count > 0 ? rhoSum / count : 1.0;
+      if (!wasSolid) {  // side change of a plate: the old fluid momentum goes to the body
+        for (int n = 0; n < 27; ++n) {
+          dp[0] += D3Q27::cx(n) * double(f(c, n));
+          dp[1] += D3Q27::cy(n) * double(f(c, n));
+          dp[2] += D3Q27::cz(n) * double(f(c, n));
+        }
+      }
       for (int n = 0; n < 27; ++n) f(c, n) = T(equilibriumDeviation(n, rho, uw) + (count > 0 ? neq[n] / count : 0.0));
       newMask(c) = std::uint8_t(newMask(c) & ~uncoveredBit);
-      for (int d = 0; d < 3; ++d) dp[d] = -rho * uw[d];
+      for (int d = 0; d < 3; ++d) dp[d] -= rho * uw[d];
     } else {
       return;
     }
@@ -116,15 +134,15 @@ struct CoverUncoverKernel {
 
 /// Refills uncovered cells of `band` ([lo, hi) cell indices) and returns the momentum
 /// exchanged with the body (force[3], moment[3] about motion.origin, lattice units per step).
-template <class T, class ExecSpace>
+template <class T, class ExecSpace, class Connected = AlwaysConnected>
 void coverUncover(const ExecSpace& space, PdfField<T, typename ExecSpace::memory_space>& a,
                   const Kokkos::View<const std::uint8_t*, typename ExecSpace::memory_space>& oldMask,
                   const Kokkos::View<std::uint8_t*, typename ExecSpace::memory_space>& newMask,
                   std::uint8_t solidBit, std::uint8_t uncoveredBit, const RigidVelocity& motion, const int lo[3],
-                  const int hi[3], double loads[6]) {
-  CoverUncoverKernel<T, typename ExecSpace::memory_space> k{
+                  const int hi[3], double loads[6], const Connected& connected = Connected{}) {
+  CoverUncoverKernel<T, typename ExecSpace::memory_space, Connected> k{
       6, a.f, a.box, oldMask, newMask, solidBit, uncoveredBit, motion,
-      {lo[0], lo[1], lo[2]}, {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}};
+      {lo[0], lo[1], lo[2]}, {hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]}, connected};
   const int n = k.ext[0] * k.ext[1] * k.ext[2];
   for (int d = 0; d < 6; ++d) loads[d] = 0;
   if (n <= 0) return;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 #include "geometry/FindLinks.hpp"
+#include "geometry/PlateSide.hpp"
 #include "geometry/Pose.hpp"
 #include "geometry/Shape.hpp"
 #include "geometry/SolidMask.hpp"
@@ -52,6 +53,9 @@ class BodyFlow {
     params_.omega = T(1.0 / tau);
     mask_ = Kokkos::View<std::uint8_t*, Mem>("wingbeat::solidMask", frame.box.cells());
     oldMask_ = Kokkos::View<std::uint8_t*, Mem>("wingbeat::solidMaskOld", frame.box.cells());
+    bool anyPlate = false;
+    for (const auto& b : bodies_) anyPlate = anyPlate || !b.shape.closed();
+    if (anyPlate) plateSide_ = Kokkos::View<std::uint8_t*, Mem>("wingbeat::plateSide", frame.box.cells());
     for (const auto& b : bodies_) device_.push_back(b.shape.template toDevice<Mem>());
     // initial solid cells (not charged to the body)
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -124,6 +128,20 @@ class BodyFlow {
         kernels::coverUncover<T>(lat_.space(), lat_.state(), Kokkos::View<const std::uint8_t*, Mem>(oldMask_), mask_,
                                  std::uint8_t(geometry::kSolid), std::uint8_t(geometry::kUncovered), rv, bd.lo, bd.hi,
                                  extra[b]);
+      } else {
+        // nodes swept across the plate are rebuilt on their new side
+        const auto& bd = bands.back();
+        const auto xf = geometry::LatticeTransform::make(m.pod(), frame_);
+        geometry::updatePlateSide(lat_.space(), device_[b], xf, frame_, bd, plateSide_, mask_);
+        kernels::RigidVelocity rv;
+        for (int d = 0; d < 3; ++d) {
+          rv.v[d] = m.velocity_mps[d] * vScale;
+          rv.omega[d] = m.omega_radps[d] * frame_.dt_s;
+          rv.origin[d] = o[d];
+        }
+        kernels::coverUncover<T>(lat_.space(), lat_.state(), Kokkos::View<const std::uint8_t*, Mem>(oldMask_), mask_,
+                                 std::uint8_t(geometry::kSolid), std::uint8_t(geometry::kUncovered), rv, bd.lo, bd.hi,
+                                 extra[b], geometry::PlateConnected<Mem>{device_[b], xf});
       }
     }
     // links (regrown when the list overflows)
@@ -189,7 +207,7 @@ class BodyFlow {
   std::vector<BodySpec> bodies_;
   std::vector<geometry::DeviceShape<Mem>> device_;
   kernels::CollisionParams<T> params_;
-  Kokkos::View<std::uint8_t*, Mem> mask_, oldMask_;
+  Kokkos::View<std::uint8_t*, Mem> mask_, oldMask_, plateSide_;
   kernels::BoundaryLinks<Mem> links_;
   Kokkos::View<T*, Mem> fb_;
   std::vector<BodyLoadsSI> loads_;

@@ -12,6 +12,7 @@ add_library(wingbeat_core STATIC
   validate/PoiseuilleValidation.cpp
   validate/CouetteOffsetValidation.cpp
   validate/SphereValidation.cpp
+  validate/RevolvingWingValidation.cpp
   bench/StreamTriad.cpp
   bench/LatticeBench.cpp)
 # grid refinement sources (issue "Nested refined grids") are globbed so they can be added alone

@@ -3,7 +3,7 @@
 
 namespace wingbeat::validate {
 
-std::vector<std::string> caseNames() { return {"taylor-green", "poiseuille", "couette-offset", "sphere-drag", "rotating-sphere"}; }
+std::vector<std::string> caseNames() { return {"taylor-green", "poiseuille", "couette-offset", "sphere-drag", "rotating-sphere", "revolving-wing"}; }
 
 Report run(const std::string& name, const Options& opt) {
   if (name == "taylor-green") return taylorGreen(opt);
@@ -11,6 +11,7 @@ Report run(const std::string& name, const Options& opt) {
   if (name == "couette-offset") return couetteOffset(opt);
   if (name == "sphere-drag") return sphereDrag(opt);
   if (name == "rotating-sphere") return rotatingSphere(opt);
+  if (name == "revolving-wing") return revolvingWing(opt);
   std::string known;
   for (const auto& n : caseNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown validation case '" + name + "' (known: " + known + ")");

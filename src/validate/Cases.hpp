@@ -22,5 +22,6 @@ Report poiseuille(const Options& opt);
 Report couetteOffset(const Options& opt);
 Report sphereDrag(const Options& opt);
 Report rotatingSphere(const Options& opt);
+Report revolvingWing(const Options& opt);
 
 }  // namespace wingbeat::validate

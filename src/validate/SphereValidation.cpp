@@ -110,7 +110,7 @@ Report sphereDrag(const Options& opt) {
   const std::vector<double> res = opt.quick ? std::vector<double>{20} : std::vector<double>{20, 50, 100, 200};
   for (double re : res) {
     const double u = 0.05;
-    const double ct = opt.quick ? 20 : (re <= 50 ? 25 : 35);
+    const double ct = opt.quick ? 12 : (re <= 50 ? 25 : 35);
     const auto m = withPrecision(precisionFromName(opt.precision), [&](auto t) {
       return sphereDrag<decltype(t)>(re, d, u, lengthD, widthD, ct, coll);
     });

@@ -1,0 +1,158 @@
+// Implements: `wingbeat validate revolving-wing` (VALIDATION.md C.8): the Eristalis-like
+// planform as a zero-thickness plate revolving about the vertical axis through its root at
+// fixed angle of attack (Robofly-type, Re = U(r2) c̄ / nu = 150), after a smooth start over
+// one chord of travel. Coefficients from the speed at r2 = r̂2 R and the planform area, as
+// Dickinson, Lehmann & Sane (1999), averaged over 2.5-5 chords of travel at r2, against
+//   C_L = 0.225 + 1.58 sin(2.13 a - 7.20 deg),  C_D = 1.92 - 1.55 cos(2.04 a - 9.82 deg).
+// Frames as MODEL.md: Z down, lift = -F_Z, pose R = Rz(phi) Ry(theta), theta = 90 deg - a
+// (trailing edge trailing for phi' > 0). Also reports the force spikes of the plate crossing
+// the lattice: max |F_L - its running mean over one chord of travel| / mean F_L.
+#include <fmt/format.h>
+#include <chrono>
+#include <cmath>
+#include "geometry/Planform.hpp"
+#include "src/BodyFlow.hpp"
+#include "src/Precision.hpp"
+#include "src/validate/Cases.hpp"
+
+namespace wingbeat::validate {
+namespace {
+
+using Exec = Kokkos::DefaultExecutionSpace;
+constexpr double kPi = 3.14159265358979323846;
+
+struct RevolvingResult {
+  double cl = 0, cd = 0, spike = 0, spikeAcoustic = 0, mlups = 0;
+  std::int64_t steps = 0, cells = 0;
+  int nx = 0, ny = 0, nz = 0;
+};
+
+template <class T>
+RevolvingResult revolve(double alphaDeg, int cellsPerChord, double re, double travelChords,
+                        kernels::CollisionKind coll) {
+  const auto planform = geometry::Planform::named("eristalis");
+  const auto props = planform.properties();
+  const double cbar = props.meanChord_m, R = props.span_m, r2 = props.r2hat * R;
+  const double dx = cbar / cellsPerChord;
+  const double uSI = 1.0, uLU = 0.05;  // speed at r2
+  const double dt = uLU * dx / uSI;
+  const double nu = uSI * cbar / re;
+  const double tau = 3 * nu * dt / (dx * dx) + 0.5;
+  const double omega = uSI / r2;
+  const double theta = (90.0 - alphaDeg) * kPi / 180.0;
+  geometry::LatticeFrame frame;
+  frame.dx_m = dx;
+  frame.dt_s = dt;
+  const double halfXY = R + 2.5 * cbar;
+  const int nxy = int(std::ceil(2 * halfXY / dx)), nz = int(std::ceil(7 * cbar / dx));
+  frame.box = kernels::Box{nxy, nxy, nz};
+  const Eigen::Vector3d O(nxy / 2.0 * dx + 0.31 * dx, nxy / 2.0 * dx - 0.17 * dx, 3 * cbar);
+  const double tRamp = cbar / uSI;  // one chord of travel at r2
+  auto phiOf = [=](double t, double& rate) {
+    if (t < tRamp) {
+      const double s = t / tRamp;
+      rate = omega * (3 * s * s - 2 * s * s * s);
+      return omega * tRamp * (s * s * s - 0.5 * s * s * s * s);
+    }
+    rate = omega;
+    return omega * tRamp * 0.5 + omega * (t - tRamp);
+  };
+  BodySpec wing{geometry::Shape::plate(planform), [=](double t) {
+                  double rate;
+                  const double phi = phiOf(t, rate);
+                  geometry::Pose p = geometry::Pose::fromEulerZYX(phi, theta, 0.0, O);
+                  return geometry::RigidMotion(p, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, rate));
+                }};
+  kernels::FaceSet faces;
+  for (int f = 0; f < 6; ++f) faces.kind[f] = kernels::FaceKind::Outflow;
+  BodyFlow<T, Exec> flow(frame, faces, coll, tau, 1.2, {wing});
+  flow.initialiseUniform(Eigen::Vector3d::Zero());
+  const double tEnd = tRamp * 0.5 + travelChords * cbar / uSI;  // travel at r2 incl. the ramp's half chord
+  const std::int64_t steps = std::int64_t(std::ceil(tEnd / dt));
+  const std::int64_t avgFrom = std::int64_t(std::ceil((tRamp * 0.5 + 0.5 * travelChords * cbar / uSI) / dt));
+  const double q = 0.5 * 1.2 * uSI * uSI * props.area_m2;
+  std::vector<double> lift;
+  double sumL = 0, sumD = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::int64_t s = 0; s < steps; ++s) {
+    const double t = flow.time_s();
+    double rate;
+    const double phi = phiOf(t, rate);
+    flow.step();
+    const Eigen::Vector3d F = flow.loads()[0].force_N;
+    if (!F.allFinite()) throw std::runtime_error("revolving-wing diverged");
+    const double L = -F[2];
+    const double D = F[0] * std::cos(phi) + F[1] * std::sin(phi);  // F . Rz(phi) e_x: opposes the motion
+    if (s >= avgFrom) {
+      sumL += L;
+      sumD += D;
+      lift.push_back(L);
+    }
+  }
+  flow.lattice().fence();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  RevolvingResult r;
+  const double n = double(lift.size());
+  r.cl = sumL / n / q;
+  r.cd = sumD / n / q;
+  // spikes: deviation from the running mean over one chord of travel, of the raw per-step
+  // lift and of the lift averaged over one acoustic transit of the mean chord (c̄/cs steps)
+  const int win = std::max(3, int(std::lround(cbar / uSI / dt)));
+  const int ac = std::max(1, int(std::lround(cellsPerChord * std::sqrt(3.0))));
+  auto runningMean = [&](int i, int half) {
+    double m = 0;
+    for (int k = i - half; k <= i + half; ++k) m += lift[k];
+    return m / (2 * half + 1);
+  };
+  double worst = 0, worstAc = 0;
+  for (int i = win / 2; i + win / 2 < int(lift.size()); ++i) {
+    const double m = runningMean(i, win / 2);
+    worst = std::max(worst, std::abs(lift[i] - m));
+    worstAc = std::max(worstAc, std::abs(runningMean(i, ac / 2) - m));
+  }
+  r.spike = worst / std::abs(sumL / n);
+  r.spikeAcoustic = worstAc / std::abs(sumL / n);
+  r.steps = steps;
+  r.nx = nxy;
+  r.ny = nxy;
+  r.nz = nz;
+  r.cells = frame.box.cells();
+  r.mlups = double(r.cells) * steps / wall / 1e6;
+  return r;
+}
+
+double dickinsonCL(double a) { return 0.225 + 1.58 * std::sin((2.13 * a - 7.20) * kPi / 180); }
+double dickinsonCD(double a) { return 1.92 - 1.55 * std::cos((2.04 * a - 9.82) * kPi / 180); }
+
+}  // namespace
+
+Report revolvingWing(const Options& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Report r;
+  r.caseName = "revolving-wing";
+  const auto coll = kernels::collisionFromName(opt.collision);
+  const int n = opt.quick ? 8 : 12;
+  const std::vector<double> alphas = opt.quick ? std::vector<double>{45} : std::vector<double>{15, 30, 45, 60, 75};
+  double worstSpike = 0, worstAc = 0;
+  r.lines.push_back("alpha   C_L meas   C_L fit   C_D meas   C_D fit   spike(raw)  spike(acoustic avg)");
+  for (double a : alphas) {
+    const auto m = withPrecision(precisionFromName(opt.precision),
+                                 [&](auto t) { return revolve<decltype(t)>(a, n, 150.0, 5.0, coll); });
+    // the quick version (c̄ = 8 cells) is under-resolved: looser tolerance
+    r.add(fmt::format("C_L@{:.0f}", a), m.cl, dickinsonCL(a), opt.quick ? 0.30 : 0.20);
+    r.add(fmt::format("C_D@{:.0f}", a), m.cd, dickinsonCD(a), opt.quick ? 0.30 : 0.20);
+    worstSpike = std::max(worstSpike, m.spike);
+    worstAc = std::max(worstAc, m.spikeAcoustic);
+    r.lines.push_back(fmt::format("{:5.0f}   {:8.3f}  {:8.3f}   {:8.3f}  {:8.3f}   {:8.3f}   {:8.3f}   ({}x{}x{}, {} steps, {:.1f} MLUPS)",
+                                  a, m.cl, dickinsonCL(a), m.cd, dickinsonCD(a), m.spike, m.spikeAcoustic, m.nx, m.ny,
+                                  m.nz, m.steps, m.mlups));
+  }
+  r.addMaximum("lift_spike", worstSpike, 0.05, "per step: max |F_L - running mean over 1 chord| / mean F_L");
+  r.addMaximum("lift_spike_acoustic_avg", worstAc, 0.15, "F_L averaged over c̄/cs steps");
+  r.grid = {{"cells_per_mean_chord", n}, {"Re", 150}, {"lattice_speed_r2", 0.05}, {"collision", opt.collision},
+            {"precision", opt.precision}};
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace wingbeat::validate
