@@ -5,7 +5,8 @@
 //   a_Z = -x_c (thetaDDot cos - thetaDot^2 sin) - z_c (thetaDot^2 cos + thetaDDot sin);
 //   centre of pressure [E8] y_cp = -M_p,z/F_p,x, z_cp = M_p,y/F_p,x with |F_p,x| saturated at
 //   0.5 mN (sign kept), yHat = y_cp/R, zHat = z_cp/c_max;
-//   powers P_ae = -M_ae,Z phiDot - M_ae,y thetaDot [E12] (split into its Z and y parts),
+//   powers P_ae = -M_ae,Z phiDot - M_ae,y thetaDot [E12] (split into its Z and y parts; the power
+//   the wing spends on the air, positive on average since the air resists the motion),
 //   P_in = dK/dt [E13], P_hg = -M_h thetaDot (= k_h theta thetaDot [E14] for a linear hinge);
 //   energies K [E4], V [E5] (V from the hinge, so nonlinear hinges are covered).
 // Identity used by the tests: M_drv phiDot = P_in + P_hg + P_ae whenever theta obeys [E6]

@@ -1,4 +1,9 @@
 // Implements: coupling/FourierFit.hpp.
+// GCC 12 reports a false -Wmaybe-uninitialized inside its AVX-512 intrinsics when Eigen's
+// decompositions are compiled with -march=native; it is not in this code.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include "coupling/FourierFit.hpp"
 #include <Eigen/Dense>
 #include <fmt/format.h>

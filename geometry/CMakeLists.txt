@@ -1,5 +1,16 @@
 # geometry/: planforms, surface meshes, closed bodies, poses, link-surface intersection,
-# mass properties. Add sources to wingbeat_geometry (it becomes a STATIC library then).
-add_library(wingbeat_geometry INTERFACE)
-target_include_directories(wingbeat_geometry INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(wingbeat_geometry INTERFACE wingbeat_kernels Eigen3::Eigen fmt::fmt)
+# mass properties. Host code in the library; device kernels are header templates
+# (FindLinks.hpp, SolidMask.hpp, StaticLinks.hpp) instantiated by their callers.
+add_library(wingbeat_geometry STATIC
+  AreaMoments.cpp
+  Polygon.cpp
+  PolygonCsv.cpp
+  ChordLaw.cpp
+  TriangleMesh.cpp
+  MeshIo.cpp
+  Planform.cpp
+  MassProperties.cpp
+  Shape.cpp
+  ClosedMeshBody.cpp)
+target_include_directories(wingbeat_geometry PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wingbeat_geometry PUBLIC wingbeat_kernels Eigen3::Eigen fmt::fmt)

@@ -6,8 +6,8 @@
 //   S, R (= largest y, span measured from O), c̄ = S/R, c_max, r̂1 = S_y/(S R),
 //   r̂2 = sqrt(S_yy/(S R²))   (r̂_k^k = ∫c y^k dy/(S R^k)).
 // For chord laws the moments come from quadrature of the law itself (not from the outline
-// polygon, which is a piecewise-linear approximation with a relative area error ~1e-5 at
-// n = 200). Units: metres. Test: tests/geometry/test_ChordLaw.cpp, test_PolygonCsv.cpp,
+// polygon, a piecewise-linear approximation whose area is 3e-5 (relative) too small at
+// n = 200 cosine-spaced stations; the device plate uses that polygon). Units: metres. Test: tests/geometry/test_ChordLaw.cpp, test_PolygonCsv.cpp,
 // test_MeshIo.cpp
 #pragma once
 #include <array>

@@ -1,6 +1,7 @@
 // Implements: see PolygonCsv.hpp.
 #include "geometry/PolygonCsv.hpp"
 #include <fmt/format.h>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -47,7 +48,16 @@ bool parseNumber(const std::string& s, double& v) {
 
 void checkAndOrientPolygon(std::vector<Point2>& p, const std::string& what) {
   if (p.size() < 3) throw std::runtime_error(fmt::format("{}: a polygon needs at least 3 vertices, got {}", what, p.size()));
-  if (signedArea(p) == 0.0) throw std::runtime_error(fmt::format("{}: polygon has zero area", what));
+  double yMin = p[0].x(), yMax = yMin, zMin = p[0].y(), zMax = zMin;
+  for (const auto& v : p) {
+    yMin = std::min(yMin, v.x());
+    yMax = std::max(yMax, v.x());
+    zMin = std::min(zMin, v.y());
+    zMax = std::max(zMax, v.y());
+  }
+  const double diag2 = (yMax - yMin) * (yMax - yMin) + (zMax - zMin) * (zMax - zMin);
+  if (!(std::fabs(signedArea(p)) > 1e-12 * diag2))  // also catches NaN
+    throw std::runtime_error(fmt::format("{}: polygon has zero area", what));
   std::array<int, 2> bad{};
   if (!isSimplePolygon(p, &bad))
     throw std::runtime_error(fmt::format("{}: polygon is not simple (edge {} touches edge {}; vertices counted from 1)",

@@ -97,9 +97,15 @@ class BodyFlow {
 
   /// One time step t_n -> t_n + dt with the bodies at their pose of t_n.
   void step() {
+    prepare();
+    advance();
+  }
+
+  /// First half of a step: bodies at their pose of t_n, masks, links, bounce-back values and
+  /// the loads at t_n (available from loads() afterwards). Call advance() next.
+  void prepare() {
     const double t = time_s();
     const double fScale = rho0_ * std::pow(frame_.dx_m, 4) / (frame_.dt_s * frame_.dt_s);  // N per lattice force
-    const double vScale = frame_.dt_s / frame_.dx_m;
     kernels::BodyLoadFrame lf;
     lf.count = int(bodies_.size());
     std::vector<geometry::RigidMotion> motions;
@@ -119,12 +125,7 @@ class BodyFlow {
         const auto& bd = bands.back();
         copyBand(bd);
         geometry::updateSolidMask(lat_.space(), device_[b], m.pod(), frame_, bd, mask_);
-        kernels::RigidVelocity rv;
-        for (int d = 0; d < 3; ++d) {
-          rv.v[d] = m.velocity_mps[d] * vScale;
-          rv.omega[d] = m.omega_radps[d] * frame_.dt_s;
-          rv.origin[d] = o[d];
-        }
+        const kernels::RigidVelocity rv = latticeVelocity(m, o);
         kernels::coverUncover<T>(lat_.space(), lat_.state(), Kokkos::View<const std::uint8_t*, Mem>(oldMask_), mask_,
                                  std::uint8_t(geometry::kSolid), std::uint8_t(geometry::kUncovered), rv, bd.lo, bd.hi,
                                  extra[b]);
@@ -133,12 +134,7 @@ class BodyFlow {
         const auto& bd = bands.back();
         const auto xf = geometry::LatticeTransform::make(m.pod(), frame_);
         geometry::updatePlateSide(lat_.space(), device_[b], xf, frame_, bd, plateSide_, mask_);
-        kernels::RigidVelocity rv;
-        for (int d = 0; d < 3; ++d) {
-          rv.v[d] = m.velocity_mps[d] * vScale;
-          rv.omega[d] = m.omega_radps[d] * frame_.dt_s;
-          rv.origin[d] = o[d];
-        }
+        const kernels::RigidVelocity rv = latticeVelocity(m, o);
         kernels::coverUncover<T>(lat_.space(), lat_.state(), Kokkos::View<const std::uint8_t*, Mem>(oldMask_), mask_,
                                  std::uint8_t(geometry::kSolid), std::uint8_t(geometry::kUncovered), rv, bd.lo, bd.hi,
                                  extra[b], geometry::PlateConnected<Mem>{device_[b], xf});
@@ -159,10 +155,7 @@ class BodyFlow {
       growLinks(2 * count);
     }
     kernels::BodyLoads bl[kernels::kMaxBodies];
-    lat_.step(params_, [&](typename Lattice::field_type& a) {
-      kernels::bounceValues<T>(lat_.space(), a, links_, fb_, lf, bl);
-      kernels::scatterBounceValues<T>(lat_.space(), a, links_, fb_);
-    });
+    kernels::bounceValues<T>(lat_.space(), lat_.state(), links_, fb_, lf, bl);
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       BodyLoadsSI& L = loads_[b];
       for (int d = 0; d < 3; ++d) {
@@ -172,6 +165,15 @@ class BodyFlow {
       }
       L.normalForce_N = bl[b].normalForce * fScale;
     }
+    prepared_ = true;
+  }
+
+  /// Second half: the bounce-back values go where the pull step reads them, then the bulk
+  /// step t_n -> t_n + dt.
+  void advance() {
+    if (!prepared_) throw std::logic_error("BodyFlow::advance() without prepare()");
+    lat_.step(params_, [&](typename Lattice::field_type& a) { kernels::scatterBounceValues<T>(lat_.space(), a, links_, fb_); });
+    prepared_ = false;
     ++step_;
   }
 
@@ -186,6 +188,16 @@ class BodyFlow {
     std::uint8_t bit;
     KOKKOS_INLINE_FUNCTION void operator()(int c) const { m(c) = std::uint8_t(m(c) & ~bit); }
   };
+  /// The rigid velocity field of a body in lattice units about x_O (cells).
+  kernels::RigidVelocity latticeVelocity(const geometry::RigidMotion& m, const Eigen::Vector3d& o) const {
+    kernels::RigidVelocity rv;
+    for (int d = 0; d < 3; ++d) {
+      rv.v[d] = m.velocity_mps[d] * frame_.dt_s / frame_.dx_m;
+      rv.omega[d] = m.omega_radps[d] * frame_.dt_s;
+      rv.origin[d] = o[d];
+    }
+    return rv;
+  }
   void growLinks(int capacity) {
     links_ = kernels::BoundaryLinks<Mem>(std::max(capacity, 1024), "wingbeat::links");
     fb_ = Kokkos::View<T*, Mem>("wingbeat::linkValues", links_.capacity());
@@ -213,6 +225,7 @@ class BodyFlow {
   std::vector<BodyLoadsSI> loads_;
   std::int64_t step_ = 0;
   int lastLinkCount_ = 0;
+  bool prepared_ = false;
 };
 
 }  // namespace wingbeat

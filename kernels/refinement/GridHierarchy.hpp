@@ -46,6 +46,7 @@ struct HierarchySpec {
   CollisionKind collision = CollisionKind::Cumulant;
   double tau0 = 0.8;             ///< relaxation time of level 0
   double omegaBulk = 1.0;        ///< bulk rate, same on every level (cumulant)
+  bool linearExplosion = true;   ///< explode with the centroid-preserving linear profile (Explode)
 };
 
 struct LevelStats {
@@ -250,7 +251,7 @@ class GridHierarchy {
     const bool child = l + 1 < levels();
     if (child) {
       Level& f = levels_[l + 1];
-      Explode<T, mem_space> ex{v.a.f, f.a.f, f.ghost, v.block, f.block, v.nest};
+      Explode<T, mem_space> ex{v.a.f, f.a.f, f.ghost, v.block, f.block, v.nest, spec_.linearExplosion};
       Kokkos::parallel_for("wingbeat::refinement::Explode", Kokkos::RangePolicy<ExecSpace>(space_, 0, f.ghost.extent(0)), ex);
       stepLevel(l + 1);
       stepLevel(l + 1);

@@ -8,8 +8,13 @@
 // cells; the fine block adds a ghost ring G of 2 fine cells (= one coarse cell) around F.
 // The coarse cells under G form the coarse ring R; those under F are "covered".
 // One coarse step t -> t+1 (populations exchanged as populations, no moment rescaling):
-//  1. Explode: every ghost cell g gets the post-collision populations of its coarse parent
-//     at t, f_i(g) = f_i(parent(g)) (uniform over the 8 children: mass f_i V_c = 8 f_i V_f).
+//  1. Explode: every ghost cell g gets the post-collision populations of its coarse parent P
+//     at t: Rohde's uniform distribution f_i(g) = f_i(P) (mass f_i V_c = 8 f_i V_f), or (our
+//     addition, the default) the linear profile f_i(g) = f_i(P) + (x_g - x_P) . grad f_i(P),
+//     grad by central differences of the coarse neighbours, x_g - x_P = (+-1/4)^3 coarse cells;
+//     the corrections of the 8 children sum to zero, so it is just as mass conservative, and
+//     it removes the zero-mean first-order error of the uniform distribution (the refined
+//     Taylor-Green L2 error drops about 3x, see src/refinement/RefinementValidation.cpp).
 //  2. Two fine steps: F cells stream and collide as usual; G cells only stream (GhostStream),
 //     so an exploded packet flies uncollided for one coarse step (2 fine steps, 2 fine cells)
 //     and enters F at the fine time it reaches it; fine packets leaving F are carried in G.
@@ -85,12 +90,25 @@ struct Explode {
   Kokkos::View<const int*, MemSpace> ghost;
   Box coarseBox, fineBox;
   Nest nest;
+  bool linear = false;  ///< linear (centroid-preserving) instead of uniform distribution
   KOKKOS_INLINE_FUNCTION void operator()(int i) const {
     const int g = ghost(i);
     const int x = g % fineBox.nx, y = (g / fineBox.nx) % fineBox.ny, z = g / (fineBox.nx * fineBox.ny);
-    const int p = coarseBox.index(nest.parentOf(x, 0), nest.parentOf(y, 1), nest.parentOf(z, 2));
-    WINGBEAT_UNROLL
-    for (int n = 0; n < 27; ++n) fine(g, n) = coarse(p, n);
+    const int px = nest.parentOf(x, 0), py = nest.parentOf(y, 1), pz = nest.parentOf(z, 2);
+    const int p = coarseBox.index(px, py, pz);
+    if (!linear) {
+      WINGBEAT_UNROLL
+      for (int n = 0; n < 27; ++n) fine(g, n) = coarse(p, n);
+      return;
+    }
+    // child offset from the parent centre: -1/4 or +1/4 coarse cell per axis (sums to 0)
+    const T ox = (x % 2) ? T(0.125) : T(-0.125), oy = (y % 2) ? T(0.125) : T(-0.125), oz = (z % 2) ? T(0.125) : T(-0.125);
+    const int xm = coarseBox.index(px - 1, py, pz), xp = coarseBox.index(px + 1, py, pz);
+    const int ym = coarseBox.index(px, py - 1, pz), yp = coarseBox.index(px, py + 1, pz);
+    const int zm = coarseBox.index(px, py, pz - 1), zp = coarseBox.index(px, py, pz + 1);
+    for (int n = 0; n < 27; ++n)  // central differences (f(P+e) - f(P-e)) / 2 times the offset
+      fine(g, n) = coarse(p, n) + ox * (coarse(xp, n) - coarse(xm, n)) + oy * (coarse(yp, n) - coarse(ym, n)) +
+                   oz * (coarse(zp, n) - coarse(zm, n));
   }
 };
 

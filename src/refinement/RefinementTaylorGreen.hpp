@@ -23,6 +23,7 @@ struct RefinedTaylorGreenSetup {
   double tau0 = 0.8;           ///< relaxation time of the coarse grid
   std::int64_t coarseSteps = 0;  ///< 0: half a decay time
   int samples = 12;
+  bool linearExplosion = true;  ///< HierarchySpec::linearExplosion
   kernels::CollisionKind collision = kernels::CollisionKind::Cumulant;
   Precision precision = Precision::Double;
 };

@@ -6,6 +6,9 @@
 // viscosity from the decay within 2 % of the set one; refined L2 error no larger than the
 // uniform coarse one (the patch must not add interface artefacts: also checked on a band of
 // 2 coarse cells around the interface) and the cost ratio (cell updates refined / uniform fine).
+// Status: mass and viscosity pass; the L2 checks FAIL at present (refined L2 about 5.7x the
+// uniform coarse one, largest at the patch edges and corners: the interface still has
+// first-order errors), so the case reports FAILED until the interface treatment is improved.
 #include "src/refinement/RefinementValidation.hpp"
 #include <fmt/format.h>
 #include <chrono>
@@ -47,10 +50,21 @@ Report refinementTaylorGreen(const Options& opt) {
                fmt::format("L2 refined {:.3e}, uniform coarse {:.3e}, uniform fine {:.3e}", ref.l2Error, c.l2Error, f.l2Error));
   r.addMaximum("l2_interface_refined_over_coarse", ref.l2ErrorInterface / c.l2ErrorInterface, 1.0,
                "band of 2 coarse cells around the interface");
+  {
+    RefinedTaylorGreenSetup u = s;  // Rohde's original uniform explosion, for comparison
+    u.grid = RefinedTaylorGreenSetup::Grid::Refined;
+    u.linearExplosion = false;
+    const auto ru = refinement::runRefinedTaylorGreen(u);
+    r.lines.push_back(fmt::format("refined, uniform explosion (Rohde 2006 as published): nu={:.6g} L2={:.4e} "
+                                  "L2(interface band)={:.4e} mass drift={:.2e}",
+                                  ru.nuMeasured, ru.l2Error, ru.l2ErrorInterface, ru.massDrift));
+    r.grid["l2_refined_uniform_explosion"] = ru.l2Error;
+  }
   r.lines.push_back(fmt::format("L2 refined / uniform fine = {:.3f}; refined / uniform coarse = {:.3f}",
                                 ref.l2Error / f.l2Error, ref.l2Error / c.l2Error));
   r.lines.push_back(fmt::format("cost: cell updates refined / uniform fine = {:.3f}, memory refined / uniform fine = {:.3f}",
                                 double(ref.cellUpdates) / double(f.cellUpdates), double(ref.bytes) / double(f.bytes)));
+  const auto extra = r.grid;
   r.grid = {{"coarse", {s.n, s.n, s.nz}},
             {"patch_coarse_cells", {s.n / 2, s.n / 2, s.nz - 4}},
             {"tau_coarse", s.tau0},
@@ -61,6 +75,7 @@ Report refinementTaylorGreen(const Options& opt) {
             {"l2_uniform_coarse", c.l2Error},
             {"l2_uniform_fine", f.l2Error},
             {"l2_refined", ref.l2Error}};
+  for (auto it = extra.begin(); it != extra.end(); ++it) r.grid[it.key()] = it.value();
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

@@ -1,9 +1,10 @@
 #include "src/validate/Cases.hpp"
 #include <stdexcept>
+#include "src/refinement/RefinementValidation.hpp"
 
 namespace wingbeat::validate {
 
-std::vector<std::string> caseNames() { return {"taylor-green", "poiseuille", "couette-offset", "sphere-drag", "rotating-sphere", "revolving-wing"}; }
+std::vector<std::string> caseNames() { return {"taylor-green", "poiseuille", "couette-offset", "sphere-drag", "rotating-sphere", "revolving-wing", "refinement-taylor-green"}; }
 
 Report run(const std::string& name, const Options& opt) {
   if (name == "taylor-green") return taylorGreen(opt);
@@ -12,6 +13,7 @@ Report run(const std::string& name, const Options& opt) {
   if (name == "sphere-drag") return sphereDrag(opt);
   if (name == "rotating-sphere") return rotatingSphere(opt);
   if (name == "revolving-wing") return revolvingWing(opt);
+  if (name == "refinement-taylor-green") return refinementTaylorGreen(opt);
   std::string known;
   for (const auto& n : caseNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown validation case '" + name + "' (known: " + known + ")");

@@ -1,0 +1,80 @@
+// Implements: coupling/CycleAverages.hpp.
+#include "coupling/CycleAverages.hpp"
+#include <fmt/format.h>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <stdexcept>
+
+namespace wingbeat::coupling {
+
+CycleAverages cycleAverages(const TimeSeries& ts, double frequency_Hz, int firstPeriod, int lastPeriod) {
+  if (!(frequency_Hz > 0)) throw std::invalid_argument("cycle averages: frequency must be > 0");
+  if (firstPeriod < 1 || lastPeriod < firstPeriod)
+    throw std::invalid_argument(fmt::format("cycle averages: periods {}..{} (numbered from 1)", firstPeriod, lastPeriod));
+  const double period = 1.0 / frequency_Hz;
+  const double ta = (firstPeriod - 1) * period, tb = lastPeriod * period;
+  const auto& t = ts.t_s;
+  if (t.size() < 3) throw std::invalid_argument("cycle averages: fewer than 3 recorded rows");
+  const double spacing = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+  const double tol = 0.5 * spacing;
+  std::size_t i0 = t.size(), i1 = 0;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] >= ta - tol && t[i] <= tb + tol) {
+      i0 = std::min(i0, i);
+      i1 = std::max(i1, i);
+    }
+  }
+  if (i0 >= t.size() || i1 <= i0 || std::abs(t[i0] - ta) > tol || std::abs(t[i1] - tb) > tol)
+    throw std::invalid_argument(fmt::format(
+        "cycle averages: the record [{}, {}] s does not cover periods {}..{} = [{}, {}] s", t.front(), t.back(),
+        firstPeriod, lastPeriod, ta, tb));
+
+  const double span = t[i1] - t[i0];
+  auto mean = [&](const std::vector<double>& v) {
+    double s = 0;
+    for (std::size_t i = i0; i < i1; ++i) s += 0.5 * (v[i] + v[i + 1]) * (t[i + 1] - t[i]);
+    return s / span;
+  };
+  auto meanOf = [&](auto&& f) {
+    double s = 0;
+    for (std::size_t i = i0; i < i1; ++i) s += 0.5 * (f(i) + f(i + 1)) * (t[i + 1] - t[i]);
+    return s / span;
+  };
+  auto firstHarmonicPhase = [&](const std::vector<double>& v) {  // delta in q ~ A cos(w t - delta)
+    const double w = 2.0 * std::numbers::pi * frequency_Hz;
+    std::complex<double> c = 0;
+    for (std::size_t i = i0; i < i1; ++i) {
+      const std::complex<double> a = v[i] * std::polar(1.0, -w * t[i]);
+      const std::complex<double> b = v[i + 1] * std::polar(1.0, -w * t[i + 1]);
+      c += 0.5 * (a + b) * (t[i + 1] - t[i]);
+    }
+    return -std::arg(c);
+  };
+
+  CycleAverages r;
+  r.firstPeriod = firstPeriod;
+  r.lastPeriod = lastPeriod;
+  r.tStart_s = t[i0];
+  r.tEnd_s = t[i1];
+  r.meanLift_N = mean(ts.lift_N);
+  r.meanSensorForce_N = mean(ts.sensorForce_N);
+  r.thetaMax_rad = *std::max_element(ts.theta_rad.begin() + i0, ts.theta_rad.begin() + i1 + 1);
+  r.thetaMin_rad = *std::min_element(ts.theta_rad.begin() + i0, ts.theta_rad.begin() + i1 + 1);
+  double lag = firstHarmonicPhase(ts.theta_rad) - firstHarmonicPhase(ts.phi_rad);
+  lag = std::remainder(lag, 2.0 * std::numbers::pi);
+  if (lag <= -std::numbers::pi) lag += 2.0 * std::numbers::pi;
+  r.thetaPhaseLag_rad = lag;
+  r.meanPowerAeroZ_W = mean(ts.powerAeroZ_W);
+  r.meanPowerAeroY_W = mean(ts.powerAeroY_W);
+  r.meanPowerAero_W = r.meanPowerAeroZ_W + r.meanPowerAeroY_W;
+  r.meanPowerInertial_W = mean(ts.powerInertial_W);
+  r.meanPowerHinge_W = mean(ts.powerHinge_W);
+  r.meanDrivePower_W = meanOf([&](std::size_t i) { return ts.drivingTorque_Nm[i] * ts.phiDot_rad_s[i]; });
+  r.meanYCpHat = mean(ts.yCpHat);
+  r.meanZCpHat = mean(ts.zCpHat);
+  return r;
+}
+
+}  // namespace wingbeat::coupling

@@ -1,0 +1,34 @@
+// Implements: coupling/TimeSeries.hpp.
+#include "coupling/TimeSeries.hpp"
+
+namespace wingbeat::coupling {
+
+void TimeSeries::append(const WingState& s, const AeroLoads& l, const DerivedQuantities& d) {
+  t_s.push_back(s.t_s);
+  phi_rad.push_back(s.phi_rad);
+  phiDot_rad_s.push_back(s.phiDot_rad_s);
+  phiDDot_rad_s2.push_back(s.phiDDot_rad_s2);
+  theta_rad.push_back(s.theta_rad);
+  thetaDot_rad_s.push_back(s.thetaDot_rad_s);
+  thetaDDot_rad_s2.push_back(s.thetaDDot_rad_s2);
+  forceX_N.push_back(l.force_F0_N.x());
+  forceY_N.push_back(l.force_F0_N.y());
+  forceZ_N.push_back(l.force_F0_N.z());
+  lift_N.push_back(d.lift_N);
+  momentX_Nm.push_back(l.moment_Fb_Nm.x());
+  momentY_Nm.push_back(l.moment_Fb_Nm.y());
+  momentZ_Nm.push_back(l.moment_Fb_Nm.z());
+  momentZInertial_Nm.push_back(d.momentZ_Nm);
+  drivingTorque_Nm.push_back(d.drivingTorque_Nm);
+  sensorForce_N.push_back(d.sensorForce_N);
+  yCpHat.push_back(d.yCpHat);
+  zCpHat.push_back(d.zCpHat);
+  powerAeroZ_W.push_back(d.powerAeroZ_W);
+  powerAeroY_W.push_back(d.powerAeroY_W);
+  powerInertial_W.push_back(d.powerInertial_W);
+  powerHinge_W.push_back(d.powerHinge_W);
+  kineticEnergy_J.push_back(d.kineticEnergy_J);
+  potentialEnergy_J.push_back(d.potentialEnergy_J);
+}
+
+}  // namespace wingbeat::coupling

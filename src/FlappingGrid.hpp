@@ -1,0 +1,55 @@
+// Implements: the uniform lattice around a flapping wing (one level; the nested layout of
+// the refinement issue will replace it): spacing dx = c̄ / cellsPerChord, time step from the
+// peak tip speed Phi0 2 pi f R at the chosen lattice speed, box reaching `marginChords` mean
+// chords beyond the swept disc radially and above O, and the chord plus the margin below O
+// (Z points down), all faces zero-gradient outflow; dt divides the period. Units: SI in, lattice scales out.
+// Test: tests/validation/test_FlappingLbm.cpp
+#pragma once
+#include <Eigen/Dense>
+#include <cmath>
+#include <stdexcept>
+#include <fmt/format.h>
+#include "geometry/LatticeFrame.hpp"
+#include "geometry/Planform.hpp"
+#include "kernels/Box.hpp"
+#include "src/UnitConverter.hpp"
+
+namespace wingbeat {
+
+struct FlappingGridOptions {
+  int cellsPerChord = 8;
+  double maxLatticeSpeed = 0.1;  ///< lattice speed of the peak tip speed
+  double marginChords = 2.5;
+};
+
+struct FlappingGrid {
+  geometry::LatticeFrame frame;
+  kernels::FaceSet faces;
+  Eigen::Vector3d rotationPoint_m;
+  UnitConverter units;
+};
+
+inline FlappingGrid makeFlappingGrid(const geometry::Planform& planform, double frequency_Hz, double phiAmplitude_rad,
+                                     double nu_m2s, double rho_kgm3, const FlappingGridOptions& o) {
+  const auto p = planform.properties();
+  const double dx = p.meanChord_m / o.cellsPerChord;
+  const double tipSpeed = phiAmplitude_rad * 2 * 3.14159265358979323846 * frequency_Hz * p.span_m;
+  FlappingGrid g;
+  g.units = UnitConverter::fromLatticeSpeed(dx, tipSpeed, o.maxLatticeSpeed, p.meanChord_m, nu_m2s, rho_kgm3);
+  // a whole number of steps per period (rounded up: the lattice speed only drops)
+  const double period = 1.0 / frequency_Hz;
+  g.units.dt_s = period / std::ceil(period / g.units.dt_s - 1e-9);
+  g.units.check(o.maxLatticeSpeed + 1e-12);
+  const double m = o.marginChords * p.meanChord_m;
+  const int nxy = int(std::ceil(2 * (p.span_m + m) / dx));
+  const int nz = int(std::ceil((2 * m + p.maxChord_m) / dx));
+  g.frame.dx_m = dx;
+  g.frame.dt_s = g.units.dt_s;
+  g.frame.box = kernels::Box{nxy, nxy, nz};
+  // O off the lattice nodes so no node sits on the hinge line
+  g.rotationPoint_m = Eigen::Vector3d((nxy / 2 + 0.37) * dx, (nxy / 2 + 0.21) * dx, m + 0.29 * dx);
+  for (int f = 0; f < 6; ++f) g.faces.kind[f] = kernels::FaceKind::Outflow;
+  return g;
+}
+
+}  // namespace wingbeat
