@@ -67,7 +67,7 @@ struct CoverUncoverKernel {
     for (int k = 0; k < 6; ++k) d[k] += s[k];
   }
   KOKKOS_INLINE_FUNCTION void join(volatile double* d, const volatile double* s) const {
-    for (int k = 0; k < 6; ++k) d[k] += s[k];
+    for (int k = 0; k < 6; ++k) d[k] = d[k] + s[k];
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(int idx, double* acc) const {

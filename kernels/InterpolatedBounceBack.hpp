@@ -67,7 +67,7 @@ struct BounceValues {
     for (int k = 0; k < value_count; ++k) d[k] += s[k];
   }
   KOKKOS_INLINE_FUNCTION void join(volatile double* d, const volatile double* s) const {
-    for (int k = 0; k < value_count; ++k) d[k] += s[k];
+    for (int k = 0; k < value_count; ++k) d[k] = d[k] + s[k];
   }
 
   KOKKOS_INLINE_FUNCTION void operator()(int l, double* acc) const {

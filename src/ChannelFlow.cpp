@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 #include "kernels/UniformLattice.hpp"
+#include "src/SteadyProfile.hpp"
 
 namespace wingbeat {
 namespace {
@@ -35,27 +36,13 @@ ChannelResult run(const ChannelSetup& s) {
   p.omega = T(1.0 / s.tau);
   for (int d = 0; d < 3; ++d) p.force[d] = T(force[d]);
 
-  auto uH = Kokkos::create_mirror_view(macro.u);
-  std::vector<double> prev(s.h, 0.0);
   ChannelResult r;
-  for (r.steps = 0; r.steps < s.maxSteps;) {
-    for (int k = 0; k < 100; ++k) lat.step(p);
-    r.steps += 100;
-    kernels::computeMacro<T>(lat.space(), lat.state(), macro, force);
-    Kokkos::deep_copy(uH, macro.u);
-    double change = 0;
-    for (int y = 0; y < s.h; ++y) {
-      change = std::max(change, std::abs(uH(y, 0) - prev[y]));
-      prev[y] = uH(y, 0);
-    }
-    if (change < s.tolerance * s.uMax) {
-      r.converged = true;
-      break;
-    }
-  }
+  const auto prof = runToSteadyProfile<T>(lat, macro, force, s.h, s.tolerance * s.uMax, s.maxSteps, [&] { lat.step(p); });
+  r.steps = prof.steps;
+  r.converged = prof.converged;
   double num = 0, den = 0;
   for (int y = 0; y < s.h; ++y) {
-    const double e = uH(y, 0) - exact(y);
+    const double e = prof.ux[y] - exact(y);
     num += e * e;
     den += exact(y) * exact(y);
     r.maxError = std::max(r.maxError, std::abs(e) / s.uMax);

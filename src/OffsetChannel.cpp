@@ -5,6 +5,7 @@
 #include <vector>
 #include "kernels/InterpolatedBounceBack.hpp"
 #include "kernels/UniformLattice.hpp"
+#include "src/SteadyProfile.hpp"
 
 namespace wingbeat {
 namespace {
@@ -96,31 +97,17 @@ OffsetChannelResult run(const OffsetChannelSetup& s) {
   auto exact = [&](double y) {
     return s.couette ? s.uMax * (y - ya) / s.height : force[0] / (2 * nu) * (y - ya) * (yb - y);
   };
-  auto uH = Kokkos::create_mirror_view(macro.u);
-  std::vector<double> prev(ny, 0.0);
   OffsetChannelResult r;
   r.links = int(host.size());
   r.complementHeight = ny - s.height;
-  for (r.steps = 0; r.steps < s.maxSteps;) {
-    for (int k = 0; k < 100; ++k) lat.step(p, boundary);
-    r.steps += 100;
-    kernels::computeMacro<T>(lat.space(), lat.state(), macro, force);
-    Kokkos::deep_copy(uH, macro.u);
-    double change = 0;
-    for (int y = 0; y < ny; ++y) {
-      if (!std::isfinite(uH(y, 0))) throw std::runtime_error("offset channel diverged");
-      change = std::max(change, std::abs(uH(y, 0) - prev[y]));
-      prev[y] = uH(y, 0);
-    }
-    if (change < s.tolerance * s.uMax) {
-      r.converged = true;
-      break;
-    }
-  }
+  const auto prof = runToSteadyProfile<T>(lat, macro, force, ny, s.tolerance * s.uMax, s.maxSteps,
+                                          [&] { lat.step(p, boundary); });
+  r.steps = prof.steps;
+  r.converged = prof.converged;
   double num = 0, den = 0;
   for (int y = 0; y < ny; ++y) {
     if (y <= ya || y >= yb) continue;
-    const double e = uH(y, 0) - exact(y);
+    const double e = prof.ux[y] - exact(y);
     num += e * e;
     den += exact(y) * exact(y);
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 #include "kernels/UniformLattice.hpp"
+#include "src/LeastSquares.hpp"
 
 namespace wingbeat {
 namespace {
@@ -112,16 +113,7 @@ TaylorGreenResult run(const TaylorGreenSetup& s) {
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
   // least-squares slope of ln E(t) = c - 2 nu k^2 t
-  double mt = 0, me = 0;
-  for (std::size_t i = 0; i < ts.size(); ++i) { mt += ts[i]; me += lnE[i]; }
-  mt /= ts.size();
-  me /= ts.size();
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < ts.size(); ++i) {
-    sxy += (ts[i] - mt) * (lnE[i] - me);
-    sxx += (ts[i] - mt) * (ts[i] - mt);
-  }
-  const double slope = sxy / sxx;
+  const double slope = leastSquaresSlope(ts, lnE);
 
   // L2 error at the final time against the exact solution (decay with the set viscosity)
   kernels::computeMacro<T>(lat.space(), lat.state(), macro, zeroF);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 #include "kernels/refinement/GridHierarchy.hpp"
+#include "src/LeastSquares.hpp"
 
 namespace wingbeat::refinement {
 namespace {
@@ -146,22 +147,10 @@ RefinedTaylorGreenResult run(const RefinedTaylorGreenSetup& s) {
     g.fence();
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
-  double mt = 0, me = 0;
-  for (std::size_t i = 0; i < ts.size(); ++i) {
-    mt += ts[i];
-    me += lnE[i];
-  }
-  mt /= ts.size();
-  me /= ts.size();
-  double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < ts.size(); ++i) {
-    sxy += (ts[i] - mt) * (lnE[i] - me);
-    sxx += (ts[i] - mt) * (ts[i] - mt);
-  }
   const Sums fin = composite(double(steps), true);
   RefinedTaylorGreenResult r;
   r.nuSet = nu;
-  r.nuMeasured = -(sxy / sxx) / (4.0 * ex.k * ex.k);
+  r.nuMeasured = -leastSquaresSlope(ts, lnE) / (4.0 * ex.k * ex.k);
   r.l2Error = std::sqrt(fin.num / fin.den);
   r.l2ErrorInterface = std::sqrt(fin.numB / fin.denB);
   r.massDrift = (g.totalMass() - mass0) / mass0;
