@@ -17,6 +17,7 @@
 #include <Kokkos_Core.hpp>
 #include <cstdint>
 #include "kernels/D3Q27.hpp"
+#include "kernels/Macroscopic.hpp"
 #include "kernels/PdfField.hpp"
 #include "kernels/StreamCollide.hpp"
 
@@ -34,12 +35,6 @@ struct RigidVelocity {
     u[2] = v[2] + omega[0] * r[1] - omega[1] * r[0];
   }
 };
-
-KOKKOS_INLINE_FUNCTION double equilibriumDeviation(int n, double rho, const double u[3]) {
-  const double cu = D3Q27::cx(n) * u[0] + D3Q27::cy(n) * u[1] + D3Q27::cz(n) * u[2];
-  const double usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-  return D3Q27::w(n) * ((rho - 1.0) + rho * (3.0 * cu + 4.5 * cu * cu - 1.5 * usq));
-}
 
 /// Neighbour filter of the refill: every neighbour counts (closed bodies).
 struct AlwaysConnected {

@@ -1,6 +1,6 @@
 // Implements: density and velocity of the stored (post-collision) state,
 //   rho = 1 + sum f~_i,  u = (sum c_i f~_i - F/2) / rho   (post-collision momentum is j + F/2),
-// the initial state from given rho, u and grad u (equilibrium plus the Chapman-Enskog
+// the initial state from given rho, u and grad u, or a uniform equilibrium (equilibrium plus the Chapman-Enskog
 // non-equilibrium, post-collision: f~ = f~eq - 3 (tau - 1) w rho Q_i : grad u,
 // Q_i = c_i c_i - cs^2 I), and global mass/momentum sums. Units: lattice.
 // Test: tests/kernels/test_StreamCollide.cpp
@@ -11,6 +11,13 @@
 #include "kernels/Unroll.hpp"
 
 namespace wingbeat::kernels {
+
+/// Second-order equilibrium as a deviation from the weights, f~eq_n = feq_n(rho, u) - w_n.
+KOKKOS_INLINE_FUNCTION double equilibriumDeviation(int n, double rho, const double u[3]) {
+  const double cu = D3Q27::cx(n) * u[0] + D3Q27::cy(n) * u[1] + D3Q27::cz(n) * u[2];
+  const double usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+  return D3Q27::w(n) * ((rho - 1.0) + rho * (3.0 * cu + 4.5 * cu * cu - 1.5 * usq));
+}
 
 template <class MemSpace>
 struct MacroFields {
@@ -52,15 +59,14 @@ struct InitFromMacro {
   MacroFields<MemSpace> m;
   double tau;
   KOKKOS_INLINE_FUNCTION void operator()(int c) const {
-    const double rho = m.rho(c), ux = m.u(c, 0), uy = m.u(c, 1), uz = m.u(c, 2);
-    const double usq = 1.5 * (ux * ux + uy * uy + uz * uz);
+    const double rho = m.rho(c);
+    const double u[3] = {m.u(c, 0), m.u(c, 1), m.u(c, 2)};
     const bool grad = m.gradU.extent(0) > 0;
     WINGBEAT_UNROLL
     for (int n = 0; n < 27; ++n) {
       const double c3[3] = {double(D3Q27::cx(n)), double(D3Q27::cy(n)), double(D3Q27::cz(n))};
-      const double cu = c3[0] * ux + c3[1] * uy + c3[2] * uz;
       const double w = D3Q27::w(n);
-      double v = w * ((rho - 1.0) + rho * (3.0 * cu + 4.5 * cu * cu - usq));
+      double v = equilibriumDeviation(n, rho, u);
       if (grad) {
         double qs = 0;
         for (int a = 0; a < 3; ++a)
@@ -85,6 +91,19 @@ void initFromMacro(const ExecSpace& space, PdfField<T, typename ExecSpace::memor
                    const MacroFields<typename ExecSpace::memory_space>& m, double tau) {
   InitFromMacro<T, typename ExecSpace::memory_space> k{pdf.f, m, tau};
   Kokkos::parallel_for("wingbeat::InitFromMacro", Kokkos::RangePolicy<ExecSpace>(space, 0, pdf.box.cells()), k);
+}
+
+/// Uniform equilibrium state (rho, u) over the whole block.
+template <class T, class ExecSpace>
+void initUniform(const ExecSpace& space, PdfField<T, typename ExecSpace::memory_space>& pdf, double rho,
+                 const double u[3]) {
+  auto f = pdf.f;
+  const double ux = u[0], uy = u[1], uz = u[2];
+  Kokkos::parallel_for(
+      "wingbeat::InitUniform", Kokkos::RangePolicy<ExecSpace>(space, 0, pdf.box.cells()), KOKKOS_LAMBDA(int c) {
+        const double uu[3] = {ux, uy, uz};
+        for (int n = 0; n < 27; ++n) f(c, n) = T(equilibriumDeviation(n, rho, uu));
+      });
 }
 
 /// Sum over the block of drho (= mass - cells) and of momentum j (stored state).

@@ -48,7 +48,7 @@ class BodyFlow {
 
   BodyFlow(const geometry::LatticeFrame& frame, const kernels::FaceSet& faces, kernels::CollisionKind collision,
            double tau, double rho0_kgm3, std::vector<BodySpec> bodies)
-      : frame_(frame), lat_(frame.box, faces, collision), tau_(tau), rho0_(rho0_kgm3), bodies_(std::move(bodies)) {
+      : frame_(frame), lat_(frame.box, faces, collision), rho0_(rho0_kgm3), bodies_(std::move(bodies)) {
     if (bodies_.size() > std::size_t(kernels::kMaxBodies)) throw std::invalid_argument("too many bodies");
     params_.omega = T(1.0 / tau);
     mask_ = Kokkos::View<std::uint8_t*, Mem>("wingbeat::solidMask", frame.box.cells());
@@ -81,18 +81,9 @@ class BodyFlow {
 
   /// Uniform initial state at velocity u (m/s, lattice frame) and rho0.
   void initialiseUniform(const Eigen::Vector3d& u_mps) {
-    kernels::MacroFields<Mem> m(frame_.box.cells(), false);
-    Kokkos::deep_copy(m.rho, 1.0);
     const double s = frame_.dt_s / frame_.dx_m;
-    auto uv = m.u;
-    const double ux = u_mps[0] * s, uy = u_mps[1] * s, uz = u_mps[2] * s;
-    Kokkos::parallel_for("wingbeat::InitUniform", Kokkos::RangePolicy<ExecSpace>(0, frame_.box.cells()),
-                         KOKKOS_LAMBDA(int c) {
-                           uv(c, 0) = ux;
-                           uv(c, 1) = uy;
-                           uv(c, 2) = uz;
-                         });
-    kernels::initFromMacro<T>(lat_.space(), lat_.state(), m, tau_);
+    const double u[3] = {u_mps[0] * s, u_mps[1] * s, u_mps[2] * s};
+    kernels::initUniform<T>(lat_.space(), lat_.state(), 1.0, u);
   }
 
   /// One time step t_n -> t_n + dt with the bodies at their pose of t_n.
@@ -108,8 +99,10 @@ class BodyFlow {
     const double fScale = rho0_ * std::pow(frame_.dx_m, 4) / (frame_.dt_s * frame_.dt_s);  // N per lattice force
     kernels::BodyLoadFrame lf;
     lf.count = int(bodies_.size());
-    std::vector<geometry::RigidMotion> motions;
-    std::vector<geometry::Band> bands;
+    auto& motions = motions_;
+    auto& bands = bands_;
+    motions.clear();
+    bands.clear();
     double extra[kernels::kMaxBodies][6] = {};
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       motions.push_back(bodies_[b].motion(t));
@@ -215,7 +208,7 @@ class BodyFlow {
 
   geometry::LatticeFrame frame_;
   Lattice lat_;
-  double tau_, rho0_;
+  double rho0_;
   std::vector<BodySpec> bodies_;
   std::vector<geometry::DeviceShape<Mem>> device_;
   kernels::CollisionParams<T> params_;
@@ -223,6 +216,8 @@ class BodyFlow {
   kernels::BoundaryLinks<Mem> links_;
   Kokkos::View<T*, Mem> fb_;
   std::vector<BodyLoadsSI> loads_;
+  std::vector<geometry::RigidMotion> motions_;  ///< per-step scratch (kept to avoid reallocation)
+  std::vector<geometry::Band> bands_;
   std::int64_t step_ = 0;
   int lastLinkCount_ = 0;
   bool prepared_ = false;

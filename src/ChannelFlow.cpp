@@ -29,9 +29,8 @@ ChannelResult run(const ChannelSetup& s) {
 
   kernels::UniformLattice<T, Exec> lat(box, faces, s.collision);
   kernels::MacroFields<Mem> macro(box.cells(), false);
-  Kokkos::deep_copy(macro.rho, 1.0);
-  Kokkos::deep_copy(macro.u, 0.0);
-  kernels::initFromMacro<T>(lat.space(), lat.state(), macro, s.tau);
+  const double rest[3] = {0, 0, 0};
+  kernels::initUniform<T>(lat.space(), lat.state(), 1.0, rest);
   kernels::CollisionParams<T> p;
   p.omega = T(1.0 / s.tau);
   for (int d = 0; d < 3; ++d) p.force[d] = T(force[d]);
