@@ -1,21 +1,25 @@
 // Implements: a static hierarchy of L nested blocks (1 <= L <= 6), level l+1 refining a box of
-// whole level-l cells by 2 in space and time, advanced by recursive sub-cycling (one step of
-// level l = explode into l+1, two steps of l+1, own bulk step, coalesce; Rohde et al. 2006, see
-// kernels/refinement/InterfaceKernels.hpp), run from that order linearised once so that a
-// coupled driver can advance one finest step at a time (stepFinest), with the relaxation rate of each level from
-// tauForLevel (acoustic scaling, kernels/refinement/LevelScaling.hpp). Level 0 carries the face
+// whole level-l cells by 2 in space and time, advanced by recursive sub-cycling, with the
+// relaxation rate of each level from tauForLevel (acoustic scaling, LevelScaling.hpp). Two
+// couplings (InterfaceScheme): Rescaled, the default (one step of level l = ghosts of l from
+// its parent at t + sub/2, restrict l+1 into l's covered cells, own step, two steps of l+1;
+// Dupuis & Chopard 2003 / Lagrava et al. 2012, kernels/refinement/RescaledInterface.hpp), or
+// Rohde et al. 2006 (explode into l+1, two steps of l+1, own step, coalesce;
+// kernels/refinement/InterfaceKernels.hpp). The recursive order is linearised once so that a
+// coupled driver can advance one finest step at a time (stepFinest). Level 0 carries the face
 // boundaries (kernels/WallBoundary.hpp) and an optional sponge (kernels/refinement/Sponge.hpp).
 // Each level owns its two PdfFields (A-B pull) and runs the project's bulk streamCollide over
-// its whole block; the interface kernels then overwrite the ghost ring (stream only) and the
-// coarse ring (re-gathered, re-collided). Hooks: after every finest-level step and after every
-// coarse (level-0) step, host std::function; stepFinest's hook before a finest step (bodies).
+// its whole block; the interface kernels then overwrite the ghost ring and (Rohde) the coarse
+// ring. Hooks: after every finest-level step and after every coarse (level-0) step, host
+// std::function; stepFinest's callback before a finest step (bodies).
 // Memory per level: 2 x 27 sizeof(T) per block cell + 4 B per listed ghost/ring/wall cell
 // (+ 4 + sizeof(T) per sponge cell). Work per coarse step: 2^l block-cell updates of level l,
-// plus the re-collided ring and wall cells. Units: lattice (each level in its own units;
+// plus (Rohde) the re-collided ring cells and the wall cells. Units: lattice (each level in its own units;
 // positions for initialisation in level-0 cell units, level-0 cell i centred at i).
 // Test: tests/kernels/test_RefinementKernels.cpp, tests/validation/test_RefinementTaylorGreen.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -27,7 +31,9 @@
 #include "kernels/WallBoundary.hpp"
 #include "kernels/collision/Registry.hpp"
 #include "kernels/refinement/InterfaceKernels.hpp"
+#include "kernels/refinement/InterfaceScheme.hpp"
 #include "kernels/refinement/LevelScaling.hpp"
+#include "kernels/refinement/RescaledInterface.hpp"
 #include "kernels/refinement/Sponge.hpp"
 
 namespace wingbeat::kernels::refinement {
@@ -47,8 +53,10 @@ struct HierarchySpec {
   CollisionKind collision = CollisionKind::Cumulant;
   double tau0 = 0.8;             ///< relaxation time of level 0
   double omegaBulk = 1.0;        ///< bulk rate, same on every level (cumulant)
-  bool linearExplosion = true;   ///< explode with the centroid-preserving linear profile (Explode)
-  /// collide the inner ghost layer in the first fine sub-step (InterfaceKernels.hpp, step 2)
+  InterfaceScheme interface = InterfaceScheme::Rescaled;
+  /// Rohde only: explode with the centroid-preserving linear profile (Explode)
+  bool linearExplosion = true;
+  /// Rohde only: collide the inner ghost layer in the first fine sub-step (InterfaceKernels.hpp)
   bool collideInnerGhosts = true;
 };
 
@@ -111,7 +119,17 @@ class GridHierarchy {
         v.nest.lo[a] = v.pad + spec.levels[l + 1].origin[a];
         v.nest.nc[a] = spec.levels[l + 1].n[a] / 2;
       }
-      v.ring = toDevice("wingbeat::refinement::ringCells", ringCells(v.block, v.nest));
+      if (rohde()) {
+        v.ring = toDevice("wingbeat::refinement::ringCells", ringCells(v.block, v.nest));
+      } else {
+        for (int k = l; k <= l + 1; ++k)
+          if (std::abs(levels_[k].tau - 1.0) < 0.02)
+            throw std::invalid_argument("GridHierarchy: level " + std::to_string(k) + " has tau = " +
+                                        std::to_string(levels_[k].tau) +
+                                        "; the rescaled interface needs |tau - 1| >= 0.02 on both sides (a rate-1 "
+                                        "collision erases the non-equilibrium); change tau or use interface = rohde");
+        v.neqScale = neqScaleCoarseToFine(v.tau, levels_[l + 1].tau);
+      }
     }
     levels_[0].walls = toDevice("wingbeat::refinement::wallCells", wallCells(levels_[0].block, spec.faces));
     std::vector<int> sc;
@@ -122,9 +140,12 @@ class GridHierarchy {
     auto h = Kokkos::create_mirror_view(spongeSigma_);
     for (std::size_t i = 0; i < sg.size(); ++i) h(i) = T(sg[i]);
     Kokkos::deep_copy(spongeSigma_, h);
-    buildSchedule(0, 1);
+    if (rohde())
+      buildRohdeSchedule(0, 1);
+    else
+      buildRescaledSchedule(0, 0);
     for (int i = 0; i < int(schedule_.size()); ++i)
-      if (!schedule_[i].explode && schedule_[i].level == finest()) lastFinest_ = i;
+      if (schedule_[i].kind == Action::Own && schedule_[i].level == finest()) lastFinest_ = i;
   }
 
   int levels() const { return int(levels_.size()); }
@@ -168,18 +189,22 @@ class GridHierarchy {
     const int L = finest();
     for (;;) {
       const Action a = schedule_[cursor_++];
-      if (a.explode) {
-        explode(a.level);
-        continue;
+      if (a.kind == Action::Explode) {
+        explode(a.level, a.sub);
+      } else if (a.kind == Action::Restrict) {
+        restrict(a.level);
+      } else {
+        ownStep(a.level, a.sub, beforeStream);
+        if (a.level == L) break;
       }
-      ownStep(a.level, a.sub, beforeStream);
-      if (a.level == L) break;
     }
     if (cursor_ > lastFinest_) {
       while (cursor_ < int(schedule_.size())) {
         const Action a = schedule_[cursor_++];
-        ownStep(a.level, a.sub);  // closing steps of coarser levels (no explosions follow)
+        ownStep(a.level, a.sub);  // Rohde: closing steps of coarser levels (no explosions follow)
       }
+      if (!rohde())  // covered cells = restricted fine state at the common time (output)
+        for (int l = finest() - 1; l >= 0; --l) restrict(l);
       cursor_ = 0;
       ++coarseSteps_;
       if (afterCoarseStep) afterCoarseStep(coarseSteps_);
@@ -262,12 +287,13 @@ class GridHierarchy {
     Box block;
     int pad = 0;
     double tau = 0.5, origin0[3] = {0, 0, 0};
+    double neqScale = 1;  // s_cf of the interface to level l+1 (rescaled scheme)
     CollisionParams<T> params;
     field_type a, b;
     Nest nest;          // where level l+1 sits (if any)
     IndexView ghost;    // own ghost ring (l > 0), outer layer first
     int outerGhosts = 0;  // outer-layer cells at the front of `ghost`
-    IndexView ring;     // coarse ring of level l+1 (if any)
+    IndexView ring;     // coarse ring of level l+1 (if any; Rohde scheme)
     IndexView walls;    // level 0 wall-face cells
   };
 
@@ -279,25 +305,65 @@ class GridHierarchy {
     return v;
   }
 
-  /// One entry of the linearised sub-cycling order: explode level -> level+1, or own step.
+  bool rohde() const { return spec_.interface == InterfaceScheme::Rohde; }
+
+  /// One entry of the linearised sub-cycling order: explode level -> level+1 (for its
+  /// sub-step `sub`), restrict level+1 -> level, or own step of `level`.
   struct Action {
+    enum Kind { Own, Explode, Restrict };
     int level = 0, sub = 1;
-    bool explode = false;
+    Kind kind = Own;
   };
-  /// Recursive order of one step of level l: explode into l+1, two steps of l+1, own step.
-  void buildSchedule(int l, int sub) {
+  /// Rohde: one step of level l = explode into l+1, two steps of l+1, own step.
+  void buildRohdeSchedule(int l, int sub) {
     if (l + 1 < levels()) {
-      schedule_.push_back(Action{l, 0, true});
-      buildSchedule(l + 1, 0);
-      buildSchedule(l + 1, 1);
+      schedule_.push_back(Action{l, 0, Action::Explode});
+      buildRohdeSchedule(l + 1, 0);
+      buildRohdeSchedule(l + 1, 1);
     }
-    schedule_.push_back(Action{l, sub, false});
+    schedule_.push_back(Action{l, sub, Action::Own});
   }
-  void explode(int l) {
+  /// Rescaled: one step of level l (its sub-step `sub` of the parent's step) = ghosts from the
+  /// parent at t + sub/2, restrict l+1 into the covered cells, own step, two steps of l+1.
+  void buildRescaledSchedule(int l, int sub) {
+    if (l > 0) schedule_.push_back(Action{l - 1, sub, Action::Explode});
+    if (l + 1 < levels()) schedule_.push_back(Action{l, sub, Action::Restrict});
+    schedule_.push_back(Action{l, sub, Action::Own});
+    if (l + 1 < levels()) {
+      buildRescaledSchedule(l + 1, 0);
+      buildRescaledSchedule(l + 1, 1);
+    }
+  }
+  /// Ghost ring of level l+1 from level l. Rohde: from l's state at t (before l's own step).
+  /// Rescaled: l has stepped already (b = t, a = t+1); blend at t + sub/2.
+  void explode(int l, int sub) {
     Level& v = levels_[l];
     Level& f = levels_[l + 1];
-    Explode<T, mem_space> ex{v.a.f, f.a.f, f.ghost, v.block, f.block, v.nest, spec_.linearExplosion};
-    Kokkos::parallel_for("wingbeat::refinement::Explode", Kokkos::RangePolicy<ExecSpace>(space_, 0, f.ghost.extent(0)), ex);
+    const auto range = Kokkos::RangePolicy<ExecSpace>(space_, 0, f.ghost.extent(0));
+    if (rohde()) {
+      Explode<T, mem_space> ex{v.a.f, f.a.f, f.ghost, v.block, f.block, v.nest, spec_.linearExplosion};
+      Kokkos::parallel_for("wingbeat::refinement::Explode", range, ex);
+      return;
+    }
+    ExplodeRescaled<T, mem_space> ex{v.b.f, v.a.f, f.a.f, f.ghost, v.block, f.block, v.nest, T(0.5 * sub), T(v.neqScale)};
+    Kokkos::parallel_for("wingbeat::refinement::ExplodeRescaled", range, ex);
+  }
+  /// Covered cells of level l (its current state a) from level l+1's current state.
+  /// Rescaled: point values (RestrictPoint, via the plain means in l's b, free then) with
+  /// the non-equilibrium scaled by 1 / s_cf. Rohde: plain means into `into` (output only).
+  void restrict(int l, field_type* into = nullptr) {
+    Level& v = levels_[l];
+    Level& f = levels_[l + 1];
+    const int* lo = v.nest.lo;
+    const int* nc = v.nest.nc;
+    const auto covered = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3>>(space_, {lo[0], lo[1], lo[2]},
+                                                                            {lo[0] + nc[0], lo[1] + nc[1], lo[2] + nc[2]});
+    field_type& means = rohde() ? (into ? *into : v.a) : v.b;
+    Kokkos::parallel_for("wingbeat::refinement::Restrict", covered,
+                         Restrict<T, mem_space>{f.a.f, means.f, v.block, f.block, v.nest, T(rohde() ? 1.0 : 1.0 / v.neqScale)});
+    if (rohde()) return;
+    Kokkos::parallel_for("wingbeat::refinement::RestrictPoint", covered,
+                         RestrictPoint<T, mem_space>{v.b.f, v.a.f, v.block, v.nest});
   }
 
   /// Own step of level l (children already advanced); sub = 0 / 1: first / second of the two
@@ -318,24 +384,18 @@ class GridHierarchy {
         Kokkos::parallel_for(std::string("wingbeat::WallStreamCollide<") + Op::name + ">",
                              Kokkos::RangePolicy<ExecSpace>(space_, 0, v.walls.extent(0)), k);
       }
-      if (l > 0) {
+      if (l > 0 && rohde()) {
         // first sub-step: the inner layer keeps the bulk kernel's pull + collide (complete pull)
         const int n = spec_.collideInnerGhosts && sub == 0 ? v.outerGhosts : int(v.ghost.extent(0));
         GhostStream<T, mem_space> gs{v.a.f, v.b.f, v.ghost, v.block};
         Kokkos::parallel_for("wingbeat::refinement::GhostStream", Kokkos::RangePolicy<ExecSpace>(space_, 0, n), gs);
       }
-      if (child) {
+      if (child && rohde()) {
         Level& f = levels_[l + 1];
         CoalesceCollide<T, Op, mem_space> cc{v.a.f, v.b.f, f.a.f, v.ring, v.block, f.block, v.nest, v.params};
         Kokkos::parallel_for(std::string("wingbeat::refinement::CoalesceCollide<") + Op::name + ">",
                              Kokkos::RangePolicy<ExecSpace>(space_, 0, v.ring.extent(0)), cc);
-        Restrict<T, mem_space> rs{f.a.f, v.b.f, v.block, f.block, v.nest};
-        const int* lo = v.nest.lo;
-        const int* nc = v.nest.nc;
-        Kokkos::parallel_for("wingbeat::refinement::Restrict",
-                             Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3>>(
-                                 space_, {lo[0], lo[1], lo[2]}, {lo[0] + nc[0], lo[1] + nc[1], lo[2] + nc[2]}),
-                             rs);
+        restrict(l, &v.b);  // output only
       }
     });
     std::swap(v.a, v.b);

@@ -28,8 +28,8 @@
 //     f_i(X, t). Then Y is collided with the coarse rate (CoalesceCollide).
 // Every packet is transported on exactly one level, so total mass sum_C f V_c + sum_F f V_f is
 // conserved to round-off (tests/kernels/test_RefinementKernels.cpp checks it). Covered coarse
-// cells are never read by the scheme; Restrict overwrites them with the mean of their children
-// for output only. Required gap: F dilated by 2 coarse cells lies in the coarse active region.
+// cells are never read by the scheme; Restrict (RescaledInterface.hpp, scale 1) overwrites them
+// with the mean of their children for output only. Required gap: F dilated by 2 coarse cells lies in the coarse active region.
 // Units: lattice. Test: tests/kernels/test_RefinementKernels.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
@@ -180,26 +180,6 @@ struct CoalesceCollide {
     Op::template collide<T, T>(f, params);
     WINGBEAT_UNROLL
     for (int n = 0; n < 27; ++n) coarseDst(c, n) = f[n];
-  }
-};
-
-/// Output only: covered coarse cells = mean of their 8 children (fine state at t+1).
-template <class T, class MemSpace>
-struct Restrict {
-  using view_type = typename PdfField<T, MemSpace>::view_type;
-  view_type fine, coarse;
-  Box coarseBox, fineBox;
-  Nest nest;
-  KOKKOS_INLINE_FUNCTION void operator()(int x, int y, int z) const {
-    const int bx = nest.firstChild(x, 0), by = nest.firstChild(y, 1), bz = nest.firstChild(z, 2);
-    const int c = coarseBox.index(x, y, z);
-    for (int n = 0; n < 27; ++n) {
-      T s = T(0);
-      for (int dz = 0; dz < 2; ++dz)
-        for (int dy = 0; dy < 2; ++dy)
-          for (int dx = 0; dx < 2; ++dx) s += fine(fineBox.index(bx + dx, by + dy, bz + dz), n);
-      coarse(c, n) = T(0.125) * s;
-    }
   }
 };
 

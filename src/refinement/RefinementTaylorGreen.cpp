@@ -43,6 +43,7 @@ RefinedTaylorGreenResult run(const RefinedTaylorGreenSetup& s) {
 
   kr::HierarchySpec spec;
   spec.collision = s.collision;
+  spec.interface = s.interface;
   spec.linearExplosion = s.linearExplosion;
   spec.collideInnerGhosts = s.collideInnerGhosts;
   const double h = s.grid == Grid::UniformFine ? 0.5 : 1.0;  // level-0 cell in coarse cells

@@ -11,6 +11,7 @@
 #pragma once
 #include <cstdint>
 #include "kernels/collision/Registry.hpp"
+#include "kernels/refinement/InterfaceScheme.hpp"
 #include "src/Precision.hpp"
 
 namespace wingbeat::refinement {
@@ -23,6 +24,7 @@ struct RefinedTaylorGreenSetup {
   double tau0 = 0.8;           ///< relaxation time of the coarse grid
   std::int64_t coarseSteps = 0;  ///< 0: half a decay time
   int samples = 12;
+  kernels::refinement::InterfaceScheme interface = kernels::refinement::InterfaceScheme::Rescaled;
   bool linearExplosion = true;  ///< HierarchySpec::linearExplosion
   bool collideInnerGhosts = true;  ///< HierarchySpec::collideInnerGhosts
   kernels::CollisionKind collision = kernels::CollisionKind::Cumulant;

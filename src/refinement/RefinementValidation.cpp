@@ -1,19 +1,19 @@
 // Implements: `wingbeat validate refinement-taylor-green`: the Taylor-Green vortex of
 // VALIDATION.md A.1 on a two-level grid (fine patch over the middle half of a periodic coarse
-// box, nested in all three axes; kernels/refinement/GridHierarchy.hpp, Rohde et al. 2006
-// volumetric coupling) against the uniform coarse and uniform fine grids at the same physical
-// time (acoustic scaling). Checks: global mass conserved to round-off (relative mass_drift);
+// box, nested in all three axes; kernels/refinement/GridHierarchy.hpp with the default
+// rescaled interface, kernels/refinement/RescaledInterface.hpp) against the uniform coarse and
+// uniform fine grids at the same physical time (acoustic scaling). Checks: global mass drift
+// (the rescaled interface conserves mass to its truncation error: criterion 1e-5 relative
+// over half a decay time; Rohde's volumetric interface, run beside it, to round-off);
 // viscosity from the decay within 2 % of the set one; refined L2 error no larger than the
-// uniform coarse one (the patch must not add interface artefacts: also checked on a band of
-// 2 coarse cells around the interface) and the cost ratio (cell updates refined / uniform fine).
-// Run at tau_0 = 0.55 (tau - 1/2 small, the regime of the flapping runs). Status: mass and
-// viscosity pass; the L2 checks FAIL at present (refined L2 about 30x the uniform coarse one:
-// an odd-even error on the fine side of the interfaces and an effective viscosity ~1 % off),
-// so the case reports FAILED until the interface treatment is improved. Tried and rejected
-// (all worse, see the issue notes): Dupuis-Chopard rescaling of the post-collision
-// non-equilibrium by (tau_f - 1) / (2 (tau_c - 1)) and its additive strain-based form.
+// uniform coarse one (no interface artefacts; also on a band of 2 coarse cells around the
+// interface) and the cost ratio (cell updates refined / uniform fine). Run at tau_0 = 0.55
+// (tau - 1/2 small, the regime of the flapping runs). Status: mass, viscosity pass; the L2
+// checks FAIL (refined L2 about 3.9x the uniform coarse one, 28x with Rohde's interface: a
+// smooth shear-wave error driven by the interfaces, see the issue notes).
 #include "src/refinement/RefinementValidation.hpp"
 #include <fmt/format.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include "src/refinement/RefinementTaylorGreen.hpp"
@@ -47,27 +47,31 @@ Report refinementTaylorGreen(const Options& opt) {
   const auto& f = res[1];
   const auto& ref = res[2];
   const bool dbl = s.precision == Precision::Double;
-  r.addMaximum("mass_drift", std::abs(ref.massDrift), dbl ? 1e-12 : 1e-5, "relative, refined run");
+  r.addMaximum("mass_drift", std::abs(ref.massDrift), dbl ? 1e-5 : 1e-4,
+               "relative, refined run (rescaled interface: truncation error, not round-off)");
   r.add("nu", ref.nuMeasured, ref.nuSet, 0.02, "refined run, from the composite energy decay");
   r.addMaximum("l2_refined_over_coarse", ref.l2Error / c.l2Error, 1.0,
                fmt::format("L2 refined {:.3e}, uniform coarse {:.3e}, uniform fine {:.3e}", ref.l2Error, c.l2Error, f.l2Error));
   r.addMaximum("l2_interface_refined_over_coarse", ref.l2ErrorInterface / c.l2ErrorInterface, 1.0,
                "band of 2 coarse cells around the interface");
   {
-    RefinedTaylorGreenSetup u = s;  // Rohde's original uniform explosion, for comparison
+    RefinedTaylorGreenSetup u = s;  // Rohde's volumetric interface, for comparison
     u.grid = RefinedTaylorGreenSetup::Grid::Refined;
+    u.interface = kernels::refinement::InterfaceScheme::Rohde;
+    const auto rl = refinement::runRefinedTaylorGreen(u);  // with our changes (linear, collided inner ghosts)
     u.linearExplosion = false;
     u.collideInnerGhosts = false;
-    const auto ru = refinement::runRefinedTaylorGreen(u);
+    const auto ru = refinement::runRefinedTaylorGreen(u);  // as published
     r.lines.push_back(fmt::format("refined, Rohde 2006 as published (uniform explosion, ghosts only stream): nu={:.6g} "
                                   "L2={:.4e} L2(interface band)={:.4e} mass drift={:.2e}",
                                   ru.nuMeasured, ru.l2Error, ru.l2ErrorInterface, ru.massDrift));
+    r.lines.push_back(fmt::format("refined, Rohde 2006 + linear explosion + collided inner ghosts: nu={:.6g} L2={:.4e} "
+                                  "mass drift={:.2e}",
+                                  rl.nuMeasured, rl.l2Error, rl.massDrift));
     r.grid["l2_refined_rohde_as_published"] = ru.l2Error;
-    u.linearExplosion = true;
-    const auto rl = refinement::runRefinedTaylorGreen(u);
-    r.lines.push_back(fmt::format("refined, linear explosion, ghosts only stream: nu={:.6g} L2={:.4e}", rl.nuMeasured,
-                                  rl.l2Error));
-    r.grid["l2_refined_ghosts_stream_only"] = rl.l2Error;
+    r.grid["l2_refined_rohde_linear"] = rl.l2Error;
+    r.addMaximum("mass_drift_rohde", std::max(std::abs(ru.massDrift), std::abs(rl.massDrift)), dbl ? 1e-12 : 1e-5,
+                 "relative, Rohde's volumetric interface (round-off)");
   }
   r.lines.push_back(fmt::format("L2 refined / uniform fine = {:.3f}; refined / uniform coarse = {:.3f}",
                                 ref.l2Error / f.l2Error, ref.l2Error / c.l2Error));

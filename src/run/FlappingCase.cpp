@@ -152,6 +152,7 @@ FlappingCase FlappingCase::read(CaseReader& r, const std::string& sourcePath) {
   c.cellsPerChord = int(r.integer("lbm.cells_per_chord", 8, R{3, 256}));
   c.levels = int(r.integer("lbm.levels", 1, R{1, 6}));
   c.levelMarginCells = int(r.integer("lbm.level_margin_cells", 6, R{1, 64}));
+  c.interface = r.string("lbm.interface", "rescaled", {"rescaled", "rohde"});
   c.maxLatticeSpeed = r.number("lbm.max_lattice_speed", 0.1, R{0.0, 0.2, true});
   c.marginChords = r.number("lbm.margin_chords", 2.5, R{0.5, 50.0});
   c.spongeChords = r.number("lbm.sponge_chords", 1.0, R{0.0, 10.0});
@@ -241,6 +242,7 @@ std::string FlappingCase::resolvedToml() const {
   l.insert_or_assign("cells_per_chord", cellsPerChord);
   l.insert_or_assign("levels", levels);
   l.insert_or_assign("level_margin_cells", levelMarginCells);
+  l.insert_or_assign("interface", interface);
   l.insert_or_assign("max_lattice_speed", maxLatticeSpeed);
   l.insert_or_assign("margin_chords", marginChords);
   l.insert_or_assign("sponge_chords", spongeChords);

@@ -53,6 +53,7 @@ struct FlappingCase {
   int cellsPerChord = 8;     ///< on the finest level
   int levels = 1;            ///< nested grid levels (1: one uniform grid)
   int levelMarginCells = 6;  ///< margin of each level around the next finer one, its own cells
+  std::string interface = "rescaled";  ///< coarse-fine coupling (kernels/refinement/InterfaceScheme.hpp)
   double maxLatticeSpeed = 0.1, marginChords = 2.5, spongeChords = 1.0, spongeStrength = 0.1;
   std::string collision = "cumulant", precision = "float";
 

@@ -200,6 +200,7 @@ RunResult runFlappingCase(const FlappingCase& c, const RunOptions& opt) {
     auto g = makeFlappingHierarchy(planform, c.frequency_Hz, phiDotMax / (2 * M_PI * c.frequency_Hz), c.viscosity_m2s,
                                    c.density_kgm3, go, c.levels, c.levelMarginCells);
     g.spec.collision = kernels::collisionFromName(c.collision);
+    g.spec.interface = kernels::refinement::interfaceFromName(c.interface);
     g.spec.tau0 = 0.5 + std::ldexp(g.units.tau() - 0.5, -(c.levels - 1));
     s.dt_s = g.units.dt_s;
     geometry::LatticeFrame frame0;

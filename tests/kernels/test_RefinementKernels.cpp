@@ -1,7 +1,8 @@
-// Tests: kernels/refinement/LevelScaling.hpp, InterfaceKernels.hpp, GridHierarchy.hpp —
-// tau rescaling keeps the physical viscosity; explosion and coalescence conserve mass exactly;
-// whole hierarchy steps (2 and 3 levels, random non-equilibrium states) conserve mass and
-// momentum to round-off; a uniform flow stays uniform across the interfaces; one level is
+// Tests: kernels/refinement/LevelScaling.hpp, InterfaceKernels.hpp, RescaledInterface.hpp,
+// GridHierarchy.hpp — tau rescaling keeps the physical viscosity; explosion and coalescence
+// conserve mass exactly; Rohde hierarchy steps (2 and 3 levels, random non-equilibrium
+// states) conserve mass and momentum to round-off; the rescaled transfers are exact for
+// quadratic fields and the Hermite rescaling keeps mass and momentum; a uniform flow stays uniform across the interfaces; one level is
 // bitwise the UniformLattice; hooks fire 2^(L-1) finest steps per coarse step; bad nesting
 // is refused.
 #include <gtest/gtest.h>
@@ -88,6 +89,7 @@ template <class T, class Exec>
 void conservesMassAndMomentum(int levels, CollisionKind kind) {
   auto spec = nestedSpec(levels, 0.7);
   spec.collision = kind;
+  spec.interface = InterfaceScheme::Rohde;  // the volumetric scheme's property (round-off)
   GridHierarchy<T, Exec> g(spec);
   g.initialise([](const double pos[3], double& rho, double u[3], double grad[9]) {
     rho = 1.0 + 0.01 * std::sin(0.5 * pos[0]) * std::cos(0.3 * pos[2]);
@@ -269,7 +271,143 @@ void hookCounts(int levels) {
   }
 }
 
+/// Moments (drho, j, Pi^neq) of a deviation population set, as in scaleHermiteNonEquilibrium.
+void momentsOf(const double f[27], double& drho, double j[3], double neq[9]) {
+  drho = 0;
+  double P[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  j[0] = j[1] = j[2] = 0;
+  for (int n = 0; n < 27; ++n) {
+    const int c[3] = {D3Q27::cx(n), D3Q27::cy(n), D3Q27::cz(n)};
+    drho += f[n];
+    for (int a = 0; a < 3; ++a) {
+      j[a] += c[a] * f[n];
+      for (int b = 0; b < 3; ++b) P[3 * a + b] += c[a] * c[b] * f[n];
+    }
+  }
+  for (int a = 0; a < 3; ++a)
+    for (int b = 0; b < 3; ++b) neq[3 * a + b] = P[3 * a + b] - (a == b ? drho / 3 : 0.0) - j[a] * j[b] / (1 + drho);
+}
+
+/// A quadratic polynomial per direction n of the coarse position (coarse cell units).
+struct Quadratic {
+  double a[27], b[27][3], c[27][6];
+  explicit Quadratic(unsigned seed) {
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> d(-1e-3, 1e-3);
+    for (int n = 0; n < 27; ++n) {
+      a[n] = d(gen);
+      for (double& v : b[n]) v = d(gen);
+      for (double& v : c[n]) v = 0.1 * d(gen);
+    }
+  }
+  double operator()(int n, double x, double y, double z) const {
+    return a[n] + b[n][0] * x + b[n][1] * y + b[n][2] * z + c[n][0] * x * x + c[n][1] * y * y + c[n][2] * z * z +
+           c[n][3] * x * y + c[n][4] * x * z + c[n][5] * y * z;
+  }
+};
+
 }  // namespace
+
+// The Hermite rescaling (RescaledInterface.hpp) changes only Pi^neq, by the factor asked.
+TEST(RefinementKernels, HermiteRescalingKeepsMassMomentumAndScalesStress) {
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> d(-1e-2, 1e-2);
+  double f[27], g[27];
+  for (int n = 0; n < 27; ++n) f[n] = g[n] = D3Q27::w(n) * d(gen);
+  const double s = 0.37;
+  scaleHermiteNonEquilibrium(g, s);
+  double r0, r1, j0[3], j1[3], n0[9], n1[9];
+  momentsOf(f, r0, j0, n0);
+  momentsOf(g, r1, j1, n1);
+  EXPECT_NEAR(r1, r0, 1e-16);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(j1[a], j0[a], 1e-16);
+  for (int k = 0; k < 9; ++k) EXPECT_NEAR(n1[k], s * n0[k], 1e-15) << k;
+  EXPECT_NEAR(neqScaleCoarseToFine(0.55, tauForLevel(0.55, 1)), 0.4 / 0.9, 1e-15);
+}
+
+// Quadratic explosion (time blend included) and point-value restriction reproduce any
+// quadratic field exactly: the transfers are third order in space.
+TEST(RefinementKernels, RescaledTransfersAreExactForQuadraticFields) {
+  using Exec = Kokkos::DefaultExecutionSpace;
+  using Mem = Exec::memory_space;
+  const Box coarse{11, 10, 9};
+  Nest nest;
+  nest.lo[0] = 3; nest.lo[1] = 3; nest.lo[2] = 3;
+  nest.nc[0] = 4; nest.nc[1] = 3; nest.nc[2] = 2;
+  const Box fine = nest.fineBlock();
+  const Quadratic q(5);
+  PdfField<double, Mem> now("now", coarse), next("next", coarse), mean("mean", coarse), f("f", fine);
+  auto hn = Kokkos::create_mirror_view(now.storage);
+  auto hx = Kokkos::create_mirror_view(next.storage);
+  auto hf = Kokkos::create_mirror_view(f.storage);
+  using Field = PdfField<double, Mem>;
+  for (int z = 0; z < coarse.nz; ++z)
+    for (int y = 0; y < coarse.ny; ++y)
+      for (int x = 0; x < coarse.nx; ++x)
+        for (int n = 0; n < 27; ++n) {
+          hn(Field::guard + n * now.stride + coarse.index(x, y, z)) = q(n, x, y, z);
+          hx(Field::guard + n * next.stride + coarse.index(x, y, z)) = 3 * q(n, x, y, z);
+        }
+  const auto pos = [&](int b, int axis) { return nest.lo[axis] - 1.25 + 0.5 * b; };  // fine centre, coarse units
+  for (int z = 0; z < fine.nz; ++z)
+    for (int y = 0; y < fine.ny; ++y)
+      for (int x = 0; x < fine.nx; ++x)
+        for (int n = 0; n < 27; ++n) hf(Field::guard + n * f.stride + fine.index(x, y, z)) = q(n, pos(x, 0), pos(y, 1), pos(z, 2));
+  Kokkos::deep_copy(now.storage, hn);
+  Kokkos::deep_copy(next.storage, hx);
+  Kokkos::deep_copy(f.storage, hf);
+  const auto gh = ghostCells(fine);
+  Kokkos::View<int*, Mem> ghost("ghost", gh.size());
+  auto hg = Kokkos::create_mirror_view(ghost);
+  for (std::size_t i = 0; i < gh.size(); ++i) hg(i) = gh[i];
+  Kokkos::deep_copy(ghost, hg);
+  // explode at t + 1/2 (blend of q and 3 q = 2 q), no rescaling
+  PdfField<double, Mem> out("out", fine);
+  Kokkos::parallel_for("test::explodeRescaled", Kokkos::RangePolicy<Exec>(0, gh.size()),
+                       ExplodeRescaled<double, Mem>{now.f, next.f, out.f, ghost, coarse, fine, nest, 0.5, 1.0});
+  // restrict: plain means into `mean`, point values into `now` (covered cells)
+  const auto covered = Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(
+      {nest.lo[0], nest.lo[1], nest.lo[2]}, {nest.lo[0] + nest.nc[0], nest.lo[1] + nest.nc[1], nest.lo[2] + nest.nc[2]});
+  PdfField<double, Mem> point("point", coarse);
+  Kokkos::deep_copy(point.storage, now.storage);
+  Kokkos::parallel_for("test::restrict", covered, Restrict<double, Mem>{f.f, mean.f, coarse, fine, nest, 1.0});
+  Kokkos::parallel_for("test::restrictPoint", covered, RestrictPoint<double, Mem>{mean.f, point.f, coarse, nest});
+  Kokkos::fence();
+  auto ho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, out.storage);
+  auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, point.storage);
+  auto hm = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, mean.storage);
+  double errG = 0, errP = 0, errEdge = 0, errM = 0;
+  for (int g : gh) {
+    const int x = g % fine.nx, y = (g / fine.nx) % fine.ny, z = g / (fine.nx * fine.ny);
+    for (int n = 0; n < 27; ++n)
+      errG = std::max(errG, std::abs(ho(Field::guard + n * out.stride + g) - 2 * q(n, pos(x, 0), pos(y, 1), pos(z, 2))));
+  }
+  for (int z = nest.lo[2]; z < nest.lo[2] + nest.nc[2]; ++z)
+    for (int y = nest.lo[1]; y < nest.lo[1] + nest.nc[1]; ++y)
+      for (int x = nest.lo[0]; x < nest.lo[0] + nest.nc[0]; ++x) {
+        // all 6 neighbours covered: exact; next to the ring the uncovered neighbour is a point
+        // value, which leaves (k / 32) of the correction (k uncovered neighbours)
+        const bool inner = nest.covered(x - 1, y, z) && nest.covered(x + 1, y, z) && nest.covered(x, y - 1, z) &&
+                           nest.covered(x, y + 1, z) && nest.covered(x, y, z - 1) && nest.covered(x, y, z + 1);
+        for (int n = 0; n < 27; ++n) {
+          const int c = coarse.index(x, y, z);
+          const double e = std::abs(hp(Field::guard + n * point.stride + c) - q(n, x, y, z));
+          (inner ? errP : errEdge) = std::max(inner ? errP : errEdge, e);
+          errM = std::max(errM, std::abs(hm(Field::guard + n * mean.stride + c) - q(n, x, y, z)));
+        }
+      }
+  EXPECT_LT(errG, 1e-15);
+  EXPECT_LT(errP, 1e-15);
+  EXPECT_GT(errM, 1e-6);              // the plain mean is only second order (lap q / 32 off)
+  EXPECT_LE(errEdge, (3.0 / 32) * errM * (1 + 1e-9));  // k/32 of it, k <= 3 uncovered (corner)
+}
+
+TEST(RefinementKernels, RescaledInterfaceRefusesTauNearOne) {
+  auto spec = nestedSpec(2, 0.75);  // tau_1 = 1: a rate-1 fine step erases f^neq
+  EXPECT_THROW((GridHierarchy<double, Kokkos::DefaultExecutionSpace>(spec)), std::invalid_argument);
+  spec.interface = InterfaceScheme::Rohde;
+  EXPECT_NO_THROW((GridHierarchy<double, Kokkos::DefaultExecutionSpace>(spec)));
+}
 
 TEST(RefinementKernels, TauRescalingKeepsPhysicalViscosity) {
   for (double tau0 : {0.5001, 0.51, 0.8, 1.3}) {

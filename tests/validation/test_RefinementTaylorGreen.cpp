@@ -1,9 +1,10 @@
 // Tests: the quick version of `wingbeat validate refinement-taylor-green`
 // (src/refinement/RefinementValidation.cpp): two-level Taylor-Green with the vortex field
-// crossing the coarse-fine interfaces. Asserted: mass conserved to round-off, viscosity from
-// the decay within 2 %, refined work well below the uniform fine grid's. The interface-error
-// criterion (refined L2 <= uniform coarse L2) does not hold yet: it is kept as a DISABLED
-// test so it shows up in gtest's summary until the interface treatment is improved.
+// crossing the coarse-fine interfaces. Asserted: mass drift within the rescaled interface's
+// stated bound and Rohde's interface conservative to round-off, viscosity from the decay
+// within 2 %, the rescaled interface well below Rohde's error, refined work well below the
+// uniform fine grid's. The interface-error criterion (refined L2 <= uniform coarse L2) does
+// not hold yet (3.9x): it is kept as a DISABLED test so it shows up in gtest's summary.
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 #include <cmath>
@@ -17,17 +18,18 @@ TEST(RefinementValidation, TaylorGreenQuickMassViscosityCost) {
   validate::Options opt;
   opt.quick = true;
   const auto r = validate::refinementTaylorGreen(opt);
-  for (const char* name : {"mass_drift", "nu"}) {
+  for (const char* name : {"mass_drift", "mass_drift_rohde", "nu"}) {
     const auto* q = r.find(name);
     ASSERT_NE(q, nullptr) << name;
     EXPECT_TRUE(q->passed()) << name << " measured " << q->measured << " reference " << q->reference << "\n" << r.text();
   }
   // the patch covers 1/4 of the box: the refined run must cost well under the uniform fine one
   EXPECT_LT(double(r.grid["cost_ratio_refined_over_fine"]), 0.6);
-  // our changes to the interface (linear explosion, collided inner ghost layer) must not be
-  // worse than Rohde et al. 2006 as published
-  EXPECT_LE(double(r.grid["l2_refined"]), double(r.grid["l2_refined_rohde_as_published"]));
-  EXPECT_LE(double(r.grid["l2_refined"]), double(r.grid["l2_refined_ghosts_stream_only"]));
+  // the rescaled interface (consistent non-equilibrium, third-order interpolation) must beat
+  // Rohde's volumetric packets (first-order packet error) clearly, and our changes to Rohde's
+  // scheme (linear explosion, collided inner ghosts) must not be worse than as published
+  EXPECT_LT(double(r.grid["l2_refined"]), 0.5 * double(r.grid["l2_refined_rohde_linear"]));
+  EXPECT_LE(double(r.grid["l2_refined_rohde_linear"]), double(r.grid["l2_refined_rohde_as_published"]));
   std::cout << r.text();
 }
 
@@ -44,7 +46,12 @@ TEST(RefinementValidation, TaylorGreenFloatMassDrift) {
   s.n = 16;
   s.precision = Precision::Float;
   s.coarseSteps = 40;
+  s.interface = kernels::refinement::InterfaceScheme::Rohde;  // conservative: float round-off only
   const auto res = refinement::runRefinedTaylorGreen(s);
   EXPECT_LT(std::abs(res.massDrift), 1e-5);
   EXPECT_TRUE(std::isfinite(res.l2Error));
+  s.interface = kernels::refinement::InterfaceScheme::Rescaled;
+  const auto rs = refinement::runRefinedTaylorGreen(s);
+  EXPECT_LT(std::abs(rs.massDrift), 1e-4);
+  EXPECT_LT(rs.l2Error, 0.5 * res.l2Error);
 }
