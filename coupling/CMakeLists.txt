@@ -15,7 +15,6 @@ add_library(wingbeat_coupling STATIC
   PitchScheme.cpp
   PitchDynamics.cpp
   DerivedQuantities.cpp
-  ChordLaw.cpp
   StripPlanform.cpp
   QuasiSteadyBackend.cpp
   TimeSeries.cpp

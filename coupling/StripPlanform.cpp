@@ -24,11 +24,6 @@ StripPlanform StripPlanform::fromChordFunction(double R_m, const std::function<d
   return p;
 }
 
-StripPlanform StripPlanform::fromChordLaw(const ChordLaw& law, int nStrips) {
-  return fromChordFunction(
-      law.span_m, [&](double y) { return law.chord_m(y); }, [&](double) { return law.leadingEdgeZ_m; }, nStrips);
-}
-
 double StripPlanform::area_m2() const {
   double s = 0;
   for (const Strip& st : strips) s += st.chord_m * st.width_m;

@@ -4,11 +4,11 @@
 // midpoint rule on uniform strips; integrals are then sums over strips (the tip singularity of
 // c'(y) for (1 - eta)^q laws makes the midpoint rule converge like N^-(1+q)).
 // Area moments: S = sum c dy, r_k^k = sum c y^k dy / S, rHat_k = r_k / R.
-// Units: metres. Test: tests/coupling/test_StripPlanform.cpp
+// The benchmark chord laws live in geometry/ChordLaw.hpp (tests/coupling/BenchmarkStrips.hpp
+// samples them). Units: metres. Test: tests/coupling/test_StripPlanform.cpp
 #pragma once
 #include <functional>
 #include <vector>
-#include "coupling/ChordLaw.hpp"
 
 namespace wingbeat::coupling {
 
@@ -26,7 +26,6 @@ struct StripPlanform {
   /// chord(y) and zLE(y) sampled at the midpoints of n uniform strips on [0, R].
   static StripPlanform fromChordFunction(double R_m, const std::function<double(double)>& chord_m,
                                          const std::function<double(double)>& zLE_m, int nStrips);
-  static StripPlanform fromChordLaw(const ChordLaw& law, int nStrips = 200);
 
   double area_m2() const;
   double radiusOfMoment_m(int k) const;  ///< r_k = (sum c y^k dy / S)^(1/k)

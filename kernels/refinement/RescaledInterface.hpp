@@ -117,9 +117,10 @@ struct Restrict {
 /// sum_a (f(X+e_a) - 2 mean(X) + f(X-e_a)) (the mean of 8 children at +-1/4 is the centre
 /// value plus (1/32) lap f, third-order correction), neighbours from `mean` (first pass,
 /// already coarse-consistent) where covered and from `coarse` (state at the same time)
-/// elsewhere. Exact for quadratic fields where all 6 neighbours are covered; next to the
-/// ring each uncovered (point-valued) neighbour leaves 1/32 of the correction (test:
-/// RescaledTransfersAreExactForQuadraticFields). Writes the covered cells of `coarse`.
+/// elsewhere, where the stencil sees (1 - k/32) lap f for k uncovered neighbours: exact for
+/// quadratic fields (test: RescaledTransfersAreExactForQuadraticFields). Next to the ring
+/// this matters: without the 1/(1 - k/32) the refined Taylor-Green error is 3x larger (a
+/// bias of k/1024 lap f that accumulates). Writes the covered cells of `coarse`.
 template <class T, class MemSpace>
 struct RestrictPoint {
   using view_type = typename PdfField<T, MemSpace>::view_type;
@@ -137,11 +138,16 @@ struct RestrictPoint {
         nb[2 * a + s] = coarseBox.index(q[0], q[1], q[2]);
         cov[2 * a + s] = nest.covered(q[0], q[1], q[2]);
       }
+    // an uncovered neighbour is a point value, not a mean: with k of them the stencil gives
+    // (1 - k/32) lap f, so divide by that (exact for quadratic fields)
+    int k = 0;
+    for (int j = 0; j < 6; ++j) k += cov[j] ? 0 : 1;
+    const T w = T(1) / T(32 - k);
     for (int n = 0; n < 27; ++n) {
       const T m = mean(c, n);
       T lap = T(-6) * m;
-      for (int k = 0; k < 6; ++k) lap += cov[k] ? mean(nb[k], n) : coarse(nb[k], n);
-      coarse(c, n) = m - lap * T(1.0 / 32.0);
+      for (int j = 0; j < 6; ++j) lap += cov[j] ? mean(nb[j], n) : coarse(nb[j], n);
+      coarse(c, n) = m - lap * w;
     }
   }
 };

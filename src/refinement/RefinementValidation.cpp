@@ -8,9 +8,10 @@
 // viscosity from the decay within 2 % of the set one; refined L2 error no larger than the
 // uniform coarse one (no interface artefacts; also on a band of 2 coarse cells around the
 // interface) and the cost ratio (cell updates refined / uniform fine). Run at tau_0 = 0.55
-// (tau - 1/2 small, the regime of the flapping runs). Status: mass, viscosity pass; the L2
-// checks FAIL (refined L2 about 3.9x the uniform coarse one, 28x with Rohde's interface: a
-// smooth shear-wave error driven by the interfaces, see the issue notes).
+// (tau - 1/2 small, the regime of the flapping runs). Status: the full run (64^2) passes
+// (refined L2 0.92x the uniform coarse, 1.04x the uniform fine; Rohde's interface 28x);
+// --quick (32^2) fails the L2 check at 1.43x (the interface error falls faster than the
+// bulk one), so ctest asserts 1.6x there and runs the full case as well.
 #include "src/refinement/RefinementValidation.hpp"
 #include <fmt/format.h>
 #include <algorithm>

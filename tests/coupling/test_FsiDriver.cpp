@@ -2,6 +2,7 @@
 // the benchmark (VALIDATION.md D.12 in its quasi-steady form; brief (iii)), hooks and recording,
 // vacuum runs equal to the bare pitch integrator, cycle-average definitions, refusals.
 #include <gtest/gtest.h>
+#include "tests/coupling/BenchmarkStrips.hpp"
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -36,7 +37,7 @@ wc::FsiSetup benchmarkSetup(wc::PitchMode mode, wc::PitchScheme scheme, double d
 }
 
 std::shared_ptr<wc::QuasiSteadyBackend> benchmarkQs() {
-  return std::make_shared<wc::QuasiSteadyBackend>(wc::StripPlanform::fromChordLaw(wc::ChordLaw::eristalis(), 200));
+  return std::make_shared<wc::QuasiSteadyBackend>(wingbeat::testhelpers::benchmarkStrips());
 }
 
 }  // namespace

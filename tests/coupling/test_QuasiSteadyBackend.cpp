@@ -4,6 +4,7 @@
 // active benchmark kinematics; rotational drag and added mass against closed forms for a
 // rectangular plate. The passive benchmark run (iii) is in test_FsiDriver.cpp.
 #include <gtest/gtest.h>
+#include "tests/coupling/BenchmarkStrips.hpp"
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -40,7 +41,7 @@ std::pair<double, double> liftDrag(wc::QuasiSteadyBackend& qs, double phi, doubl
 }  // namespace
 
 TEST(CouplingQuasiSteady, RevolvingWingGivesDickinsonCoefficients) {
-  const auto planform = wc::StripPlanform::fromChordLaw(wc::ChordLaw::eristalis(), 200);
+  const auto planform = wingbeat::testhelpers::benchmarkStrips();
   wc::QuasiSteadyParams lp;
   lp.forceModel = wc::TranslationalForceModel::LiftDrag;
   wc::QuasiSteadyBackend qsLD(planform, lp);
@@ -150,7 +151,7 @@ TEST(CouplingQuasiSteady, AddedMassFollowsRateOfNormalVelocity) {
 TEST(CouplingQuasiSteady, ActiveBenchmarkLiftSignAndMirrorSymmetry) {
   const wc::BenchmarkKinematics bk;
   const auto phi = bk.flapping(), theta = bk.pitching();
-  wc::QuasiSteadyBackend qs(wc::StripPlanform::fromChordLaw(wc::ChordLaw::eristalis(), 200));
+  wc::QuasiSteadyBackend qs(wingbeat::testhelpers::benchmarkStrips());
   auto meanLift = [&](double sPhi, double sTheta) {
     const int n = 2000;
     double sum = 0;

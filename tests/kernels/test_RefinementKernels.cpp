@@ -376,7 +376,7 @@ TEST(RefinementKernels, RescaledTransfersAreExactForQuadraticFields) {
   auto ho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, out.storage);
   auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, point.storage);
   auto hm = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, mean.storage);
-  double errG = 0, errP = 0, errEdge = 0, errM = 0;
+  double errG = 0, errP = 0, errM = 0;
   for (int g : gh) {
     const int x = g % fine.nx, y = (g / fine.nx) % fine.ny, z = g / (fine.nx * fine.ny);
     for (int n = 0; n < 27; ++n)
@@ -385,21 +385,15 @@ TEST(RefinementKernels, RescaledTransfersAreExactForQuadraticFields) {
   for (int z = nest.lo[2]; z < nest.lo[2] + nest.nc[2]; ++z)
     for (int y = nest.lo[1]; y < nest.lo[1] + nest.nc[1]; ++y)
       for (int x = nest.lo[0]; x < nest.lo[0] + nest.nc[0]; ++x) {
-        // all 6 neighbours covered: exact; next to the ring the uncovered neighbour is a point
-        // value, which leaves (k / 32) of the correction (k uncovered neighbours)
-        const bool inner = nest.covered(x - 1, y, z) && nest.covered(x + 1, y, z) && nest.covered(x, y - 1, z) &&
-                           nest.covered(x, y + 1, z) && nest.covered(x, y, z - 1) && nest.covered(x, y, z + 1);
         for (int n = 0; n < 27; ++n) {
           const int c = coarse.index(x, y, z);
-          const double e = std::abs(hp(Field::guard + n * point.stride + c) - q(n, x, y, z));
-          (inner ? errP : errEdge) = std::max(inner ? errP : errEdge, e);
+          errP = std::max(errP, std::abs(hp(Field::guard + n * point.stride + c) - q(n, x, y, z)));
           errM = std::max(errM, std::abs(hm(Field::guard + n * mean.stride + c) - q(n, x, y, z)));
         }
       }
   EXPECT_LT(errG, 1e-15);
-  EXPECT_LT(errP, 1e-15);
-  EXPECT_GT(errM, 1e-6);              // the plain mean is only second order (lap q / 32 off)
-  EXPECT_LE(errEdge, (3.0 / 32) * errM * (1 + 1e-9));  // k/32 of it, k <= 3 uncovered (corner)
+  EXPECT_LT(errP, 1e-15);  // also next to the ring (uncovered neighbours are point values)
+  EXPECT_GT(errM, 1e-6);   // the plain mean is only second order (lap q / 32 off)
 }
 
 TEST(RefinementKernels, RescaledInterfaceRefusesTauNearOne) {

@@ -1,10 +1,10 @@
-// Tests: the quick version of `wingbeat validate refinement-taylor-green`
-// (src/refinement/RefinementValidation.cpp): two-level Taylor-Green with the vortex field
-// crossing the coarse-fine interfaces. Asserted: mass drift within the rescaled interface's
-// stated bound and Rohde's interface conservative to round-off, viscosity from the decay
-// within 2 %, the rescaled interface well below Rohde's error, refined work well below the
-// uniform fine grid's. The interface-error criterion (refined L2 <= uniform coarse L2) does
-// not hold yet (3.9x): it is kept as a DISABLED test so it shows up in gtest's summary.
+// Tests: `wingbeat validate refinement-taylor-green` (src/refinement/RefinementValidation.cpp):
+// two-level Taylor-Green with the vortex field crossing the coarse-fine interfaces.
+// Quick (32^2): mass drift within the rescaled interface's stated bound and Rohde's interface
+// conservative to round-off, viscosity from the decay within 2 %, refined L2 within 1.6x the
+// uniform coarse one (the interface error falls faster than the bulk error: 1.43x at 32^2,
+// 1.01x at 48^2, 0.92x at 64^2), far below Rohde's, refined work well below the uniform fine
+// grid's. Full (64^2, ~90 s): the whole validation passes, refined L2 <= uniform coarse L2.
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 #include <cmath>
@@ -28,14 +28,14 @@ TEST(RefinementValidation, TaylorGreenQuickMassViscosityCost) {
   // the rescaled interface (consistent non-equilibrium, third-order interpolation) must beat
   // Rohde's volumetric packets (first-order packet error) clearly, and our changes to Rohde's
   // scheme (linear explosion, collided inner ghosts) must not be worse than as published
-  EXPECT_LT(double(r.grid["l2_refined"]), 0.5 * double(r.grid["l2_refined_rohde_linear"]));
+  EXPECT_LT(double(r.grid["l2_refined"]), 0.1 * double(r.grid["l2_refined_rohde_linear"]));
+  EXPECT_LT(double(r.grid["l2_refined"]), 1.6 * double(r.grid["l2_uniform_coarse"]));
   EXPECT_LE(double(r.grid["l2_refined_rohde_linear"]), double(r.grid["l2_refined_rohde_as_published"]));
   std::cout << r.text();
 }
 
-TEST(RefinementValidation, DISABLED_TaylorGreenQuickNoInterfaceArtefacts) {
-  validate::Options opt;
-  opt.quick = true;
+TEST(RefinementValidation, TaylorGreenFullNoInterfaceArtefacts) {
+  validate::Options opt;  // 64^2 x 6 coarse, half a decay time
   const auto r = validate::refinementTaylorGreen(opt);
   EXPECT_LE(double(r.grid["l2_refined"]), double(r.grid["l2_uniform_coarse"]));
   EXPECT_TRUE(r.passed()) << r.text();
