@@ -143,7 +143,7 @@ class GridHierarchy {
     if (rohde())
       buildRohdeSchedule(0, 1);
     else
-      buildRescaledSchedule(0, 0);
+      buildRescaledSchedule(0, 0, true);
     for (int i = 0; i < int(schedule_.size()); ++i)
       if (schedule_[i].kind == Action::Own && schedule_[i].level == finest()) lastFinest_ = i;
   }
@@ -203,8 +203,7 @@ class GridHierarchy {
         const Action a = schedule_[cursor_++];
         ownStep(a.level, a.sub);  // Rohde: closing steps of coarser levels (no explosions follow)
       }
-      if (!rohde())  // covered cells = restricted fine state at the common time (output)
-        for (int l = finest() - 1; l >= 0; --l) restrict(l);
+      if (!rohde()) restrictCovered();  // output, and the next level-0 step's first restrictions
       cursor_ = 0;
       ++coarseSteps_;
       if (afterCoarseStep) afterCoarseStep(coarseSteps_);
@@ -258,6 +257,7 @@ class GridHierarchy {
       initFromMacro<T>(space_, v.a, m, v.tau);
       Kokkos::deep_copy(space_, v.b.storage, v.a.storage);
     }
+    if (!rohde()) restrictCovered();  // the first step of each level reuses these (schedule)
     space_.fence();
   }
 
@@ -325,14 +325,20 @@ class GridHierarchy {
   }
   /// Rescaled: one step of level l (its sub-step `sub` of the parent's step) = ghosts from the
   /// parent at t + sub/2, restrict l+1 into the covered cells, own step, two steps of l+1.
-  void buildRescaledSchedule(int l, int sub) {
+  /// The restrictions at the start of a level-0 step (`first`: every ancestor at sub-step 0)
+  /// are left out: restrictCovered() did them at the end of the previous one (or initialise).
+  void buildRescaledSchedule(int l, int sub, bool first) {
     if (l > 0) schedule_.push_back(Action{l - 1, sub, Action::Explode});
-    if (l + 1 < levels()) schedule_.push_back(Action{l, sub, Action::Restrict});
+    if (l + 1 < levels() && !first) schedule_.push_back(Action{l, sub, Action::Restrict});
     schedule_.push_back(Action{l, sub, Action::Own});
     if (l + 1 < levels()) {
-      buildRescaledSchedule(l + 1, 0);
-      buildRescaledSchedule(l + 1, 1);
+      buildRescaledSchedule(l + 1, 0, first);
+      buildRescaledSchedule(l + 1, 1, false);
     }
+  }
+  /// Rescaled: every level's covered cells from its child, all levels at one time.
+  void restrictCovered() {
+    for (int l = finest() - 1; l >= 0; --l) restrict(l);
   }
   /// Ghost ring of level l+1 from level l. Rohde: from l's state at t (before l's own step).
   /// Rescaled: l has stepped already (b = t, a = t+1); blend at t + sub/2.
