@@ -31,8 +31,10 @@
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <cstdint>
+#include <stdexcept>
 #include "geometry/LatticeFrame.hpp"
 #include "geometry/LatticeTransform.hpp"
+#include "geometry/PlateEdgeGrid.hpp"
 #include "geometry/RigidMotionPod.hpp"
 #include "geometry/Shape.hpp"
 #include "geometry/SolidMask.hpp"
@@ -57,6 +59,9 @@ struct FindLinksOptions {
   /// signed distance s from the outline (+ inside) blocks the weight w = 1/2 + s/width of the
   /// link (clamped to [0, 1]; kLinkPartial when 0 < w < 1).
   double plateEdgeBlend_cells = 0.0;
+  /// Plates, optional: edge lists for the outline tests (geometry/PlateEdgeGrid.hpp), built for
+  /// the blend width plateEdgeBlend_cells dx; same results, fewer edges visited.
+  PlateEdgeGrid<MemSpace> plateEdges = {};
 };
 
 template <class MemSpace>
@@ -71,6 +76,17 @@ struct FindLinksKernel {
   int bodyId;
   bool periodic[3];
   double blend_m;  ///< plate edge smearing width, body metres (0: sharp)
+  PlateEdgeGrid<MemSpace> edges;  ///< plates: edge lists (edges.on false: every edge visited)
+
+  KOKKOS_INLINE_FUNCTION double crossingWeight(const double a[3], const double b[3], double& t) const {
+    return edges.on ? edges.crossingWeight(shape, a, b, t) : shape.plateCrossingWeight(a, b, blend_m, t);
+  }
+  KOKKOS_INLINE_FUNCTION bool crossing(const double a[3], const double b[3], double& t) const {
+    return edges.on ? edges.crossing(shape, a, b, t) : shape.plateCrossing(a, b, t);
+  }
+  KOKKOS_INLINE_FUNCTION bool cut(const double a[3], const double b[3]) const {
+    return edges.on && !shape.closed() ? edges.segmentCut(shape, a, b) : shape.segmentCut(a, b);
+  }
 
   /// Index m along an axis of n cells, wrapped when periodic; -1 when outside the block.
   KOKKOS_INLINE_FUNCTION static int wrapOrOut(int m, int n, bool wrap) {
@@ -105,7 +121,7 @@ struct FindLinksKernel {
         if (side0 == side1) continue;
         double t;
         if (blend_m > 0.0) {
-          double w = side0 ? shape.plateCrossingWeight(x1, x0, blend_m, t) : shape.plateCrossingWeight(x0, x1, blend_m, t);
+          double w = side0 ? crossingWeight(x1, x0, t) : crossingWeight(x0, x1, t);
           if (w < 1.0) {  // a partial link needs its partner node x_f + c_i as fluid
             const int pi = wrapOrOut(i + cx, box.nx, periodic[0]), pj = wrapOrOut(j + cy, box.ny, periodic[1]),
                       pk = wrapOrOut(k + cz, box.nz, periodic[2]);
@@ -114,7 +130,7 @@ struct FindLinksKernel {
           if (w <= 0.0) continue;
           if (w < 1.0) flags = kernels::partialLinkFlags(w);
         } else {
-          const bool hit = side0 ? shape.plateCrossing(x1, x0, t) : shape.plateCrossing(x0, x1, t);
+          const bool hit = side0 ? crossing(x1, x0, t) : crossing(x0, x1, t);
           if (!hit) continue;
         }
         q = side0 ? 1.0 - t : t;
@@ -131,7 +147,7 @@ struct FindLinksKernel {
       if (wi >= 0 && wj >= 0 && wk >= 0 && !maskedSolid(box.index(wi, wj, wk))) {
         double xm[3];
         xf.toBody(mi, mj, mk, xm);
-        if (!(shape.closed() && shape.inside(xm)) && !shape.segmentCut(xm, x0)) flags |= kernels::kLinkSecondNode;
+        if (!(shape.closed() && shape.inside(xm)) && !cut(xm, x0)) flags |= kernels::kLinkSecondNode;
       }
       const int slot = out.append();
       if (slot < 0) continue;
@@ -159,6 +175,9 @@ void findLinks(const ExecSpace& space, const DeviceShape<typename ExecSpace::mem
                const FindLinksOptions<typename ExecSpace::memory_space>& options = {}) {
   if (band.empty()) return;
   using Mem = typename ExecSpace::memory_space;
+  const double blend_m = options.plateEdgeBlend_cells * frame.dx_m;
+  if (options.plateEdges.on && options.plateEdges.w != blend_m)
+    throw std::invalid_argument("findLinks: the plate edge lists were built for another blend width");
   FindLinksKernel<Mem> k{shape,
                          LatticeTransform::make(motion, frame),
                          frame.box,
@@ -168,7 +187,8 @@ void findLinks(const ExecSpace& space, const DeviceShape<typename ExecSpace::mem
                          1.7320508075688772 * frame.dx_m * (1.0 + 1e-12),
                          bodyId,
                          {options.periodic[0], options.periodic[1], options.periodic[2]},
-                         options.plateEdgeBlend_cells * frame.dx_m};
+                         blend_m,
+                         options.plateEdges};
   Kokkos::parallel_for("wingbeat::geometry::FindLinks",
                        Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left>>(
                            space, {band.lo[0], band.lo[1], band.lo[2]}, {band.hi[0], band.hi[1], band.hi[2]}),

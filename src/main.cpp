@@ -15,8 +15,7 @@
 #include "src/flow/Precision.hpp"
 #include "src/case/TaylorGreenCase.hpp"
 #include "src/run/FlappingRun.hpp"
-#include "src/bench/LatticeBench.hpp"
-#include "src/bench/StreamTriad.hpp"
+#include "src/cli/BenchCommand.hpp"
 #include "src/cli/Converge.hpp"
 #include "src/cli/PlotCommand.hpp"
 #include "src/cli/Sweep.hpp"
@@ -96,15 +95,9 @@ int main(int argc, char** argv) {
   val->add_flag("--refined", vopt.refined, "sphere-drag: sphere inside a refined patch vs the uniform fine grid");
 
   // bench
-  auto* bench = app.add_subcommand("bench", "uniform periodic box: MLUPS and memory roofline fraction");
-  wingbeat::bench::LatticeBenchOptions bopt;
-  std::string bprec = "float", bcoll = "cumulant";
-  bench->add_option("--n", bopt.n, "cells per side")->check(CLI::Range(8, 1024));
-  bench->add_option("--steps", bopt.steps, "timed steps")->check(CLI::Range(1, 100000));
-  bench->add_option("--precision", bprec, "float|double")->check(CLI::IsMember({"float", "double"}));
-  bench->add_option("--collision", bcoll, "cumulant|bgk")->check(CLI::IsMember({"cumulant", "bgk"}));
-  std::size_t streamMiB = 256;
-  bench->add_option("--stream-mib", streamMiB, "STREAM array size in MiB")->check(CLI::Range(8, 8192));
+  auto* bench = app.add_subcommand("bench", "bulk kernel MLUPS and roofline; --case: a coupled run against it; --scaling");
+  wingbeat::cli::BenchCommandOptions bopt;
+  wingbeat::cli::addBenchOptions(*bench, bopt);
 
   // plot: Python/matplotlib plots of a run directory
   auto* plot = app.add_subcommand("plot", "plot a run directory (DIR/plots/*.png) with output/plot_run.py");
@@ -180,23 +173,8 @@ int main(int argc, char** argv) {
     if (*sweep) return wingbeat::cli::sweepCommand(sopt, threads, !sweepNoPlot);
     if (*conv) return wingbeat::cli::convergeCommand(copt, threads, !convNoPlot);
     if (*bench) {
-      bopt.precision = wingbeat::precisionFromName(bprec);
-      bopt.collision = wingbeat::kernels::collisionFromName(bcoll);
       KokkosSession k(threads);
-      fmt::print("wingbeat bench: {}^3 periodic box, D3Q27 {} / {}, {} steps\n", bopt.n, bcoll, bprec, bopt.steps);
-      fmt::print("  execution space {}, threads {}\n", execSpaceName(), concurrency());
-      const auto st = wingbeat::bench::streamTriad(streamMiB << 20);
-      fmt::print("  STREAM triad bandwidth: {:.1f} GB/s (3 x {} MiB arrays, best of {})\n", st.bandwidth_GBs,
-                 streamMiB, st.repetitions);
-      const auto r = wingbeat::bench::latticeBench(bopt);
-      const double roof = st.bandwidth_GBs * 1e9 / double(r.bytesPerCellMoved) / 1e6;
-      fmt::print("  performance: {:.1f} MLUPS ({:.3f} s for {} steps)\n", r.mlups, r.wall_s, bopt.steps);
-      fmt::print("  bytes per cell update (as implemented, A-B pull): {} B moved ({} B read + {} B written), "
-                 "{} B stored per cell\n",
-                 r.bytesPerCellMoved, r.bytesPerCellMoved / 2, r.bytesPerCellMoved / 2, r.bytesPerCellStored);
-      fmt::print("  memory roofline: {:.1f} MLUPS; achieved fraction {:.3f} ({:.1f} GB/s effective)\n", roof,
-                 r.mlups / roof, r.mlups * 1e6 * r.bytesPerCellMoved / 1e9);
-      return 0;
+      return wingbeat::cli::benchCommand(bopt);
     }
   } catch (const wingbeat::CaseError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -20,7 +20,8 @@ endfunction()
 
 file(GLOB WINGBEAT_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/kernels/test_*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/geometry/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/coupling/test_*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/output/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/test_*.cpp)
+     ${CMAKE_CURRENT_SOURCE_DIR}/output/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/test_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/flow/test_*.cpp)
 wingbeat_test_suite(wingbeat_tests unit ${WINGBEAT_UNIT_TESTS})
 
 file(GLOB WINGBEAT_VALIDATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/test_*.cpp)

@@ -35,6 +35,7 @@ struct WallStreamCollide {
   T uw[6][3];          // face velocities
   CollisionParams<T> params;
   FaceProfiles<T, MemSpace> profiles = {};  // per-cell inlet velocities (empty: uw of the face)
+  refinement::SpongeProfile<T, MemSpace> sponge = {};  // absorbing layer after the collision
 
   /// Velocity of face `face` at cell (x, y, z): its profile value, else the face's uniform uw.
   KOKKOS_INLINE_FUNCTION void faceVelocity(int face, int x, int y, int z, T u[3]) const {
@@ -46,43 +47,54 @@ struct WallStreamCollide {
     }
   }
 
-  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
-    const int c = cells(i);
-    const int x = c % box.nx, y = (c / box.nx) % box.ny, z = c / (box.nx * box.ny);
+  /// Population n of cell (x, y, z) after the pull: the face rule where its source x - c_n
+  /// lies beyond a non-periodic face, else the (wrapped) neighbour's.
+  KOKKOS_INLINE_FUNCTION T population(int n, int x, int y, int z) const {
+    const int cx = D3Q27::cx(n), cy = D3Q27::cy(n), cz = D3Q27::cz(n);
+    const int xs = x - cx, ys = y - cy, zs = z - cz;
+    int face = -1;
+    if (xs < 0 && wall[0]) face = 0;
+    else if (xs >= box.nx && wall[1]) face = 1;
+    else if (ys < 0 && wall[2]) face = 2;
+    else if (ys >= box.ny && wall[3]) face = 3;
+    else if (zs < 0 && wall[4]) face = 4;
+    else if (zs >= box.nz && wall[5]) face = 5;
+    if (face < 0) return src(box.index(wrapIndex(xs, box.nx), wrapIndex(ys, box.ny), wrapIndex(zs, box.nz)), n);
+    const int c = box.index(x, y, z);
+    if (wall[face] == int(FaceKind::Wall)) {
+      T u[3];
+      faceVelocity(face, x, y, z, u);
+      const T cu = T(cx) * u[0] + T(cy) * u[1] + T(cz) * u[2];
+      return src(c, D3Q27::opposite(n)) + T(6.0 * D3Q27::w(n)) * cu;
+    }
+    if (wall[face] == int(FaceKind::VelocityInlet)) {
+      T u[3];
+      faceVelocity(face, x, y, z, u);
+      const T cu = T(cx) * u[0] + T(cy) * u[1] + T(cz) * u[2];
+      const T usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+      return T(D3Q27::w(n)) * (T(3) * cu + T(4.5) * cu * cu - T(1.5) * usq);
+    }
+    return src(c, n);
+  }
+
+  /// Pull, collide (and the sponge) of cell (x, y, z) into dst.
+  KOKKOS_INLINE_FUNCTION void cellAt(int x, int y, int z) const {
     T f[27];
     WINGBEAT_UNROLL
-    for (int n = 0; n < 27; ++n) {
-      const int cx = D3Q27::cx(n), cy = D3Q27::cy(n), cz = D3Q27::cz(n);
-      const int xs = x - cx, ys = y - cy, zs = z - cz;
-      int face = -1;
-      if (xs < 0 && wall[0]) face = 0;
-      else if (xs >= box.nx && wall[1]) face = 1;
-      else if (ys < 0 && wall[2]) face = 2;
-      else if (ys >= box.ny && wall[3]) face = 3;
-      else if (zs < 0 && wall[4]) face = 4;
-      else if (zs >= box.nz && wall[5]) face = 5;
-      if (face >= 0) {
-        if (wall[face] == int(FaceKind::Wall)) {
-          T u[3];
-          faceVelocity(face, x, y, z, u);
-          const T cu = T(cx) * u[0] + T(cy) * u[1] + T(cz) * u[2];
-          f[n] = src(c, D3Q27::opposite(n)) + T(6.0 * D3Q27::w(n)) * cu;
-        } else if (wall[face] == int(FaceKind::VelocityInlet)) {
-          T u[3];
-          faceVelocity(face, x, y, z, u);
-          const T cu = T(cx) * u[0] + T(cy) * u[1] + T(cz) * u[2];
-          const T usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-          f[n] = T(D3Q27::w(n)) * (T(3) * cu + T(4.5) * cu * cu - T(1.5) * usq);
-        } else {
-          f[n] = src(c, n);
-        }
-      } else {
-        f[n] = src(box.index(wrapIndex(xs, box.nx), wrapIndex(ys, box.ny), wrapIndex(zs, box.nz)), n);
-      }
-    }
+    for (int n = 0; n < 27; ++n) f[n] = population(n, x, y, z);
     Op::template collide<T, T>(f, params);
+    if (sponge.on) {
+      const T s = sponge.sigma(x, y, z);
+      if (s != T(0)) sponge.relax(f, s);
+    }
+    const int c = box.index(x, y, z);
     WINGBEAT_UNROLL
     for (int n = 0; n < 27; ++n) dst(c, n) = f[n];
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
+    const int c = cells(i);
+    cellAt(c % box.nx, (c / box.nx) % box.ny, c / (box.nx * box.ny));
   }
 };
 

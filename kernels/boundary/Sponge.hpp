@@ -7,7 +7,8 @@
 // d = 0 at the face cell layer, d = N - 1 innermost; sigma of a cell is the largest over the
 // faces. It damps outgoing vortices and acoustic waves smoothly so the Outflow/VelocityInlet
 // face condition behind it sees (almost) the far field and reflects little. It removes mass
-// and momentum by design. Units: lattice. Test: tests/kernels/test_RefinementSponge.cpp
+// and momentum by design. The relaxation is fused into the collision of the bulk and face
+// kernels (SpongeProfile; kernels/stream/StreamCollide.hpp, kernels/boundary/FaceBoundary.hpp). Units: lattice. Test: tests/kernels/test_RefinementSponge.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <algorithm>
@@ -52,23 +53,62 @@ inline void spongeCells(const Box& b, const FaceSet& faces, const SpongeSpec& s,
       }
 }
 
+/// The layer as the bulk and face kernels apply it, fused into their collision (no extra
+/// pass over the PDFs): axis[a](p) is the largest sigma of axis a's non-periodic faces at
+/// coordinate p (0 outside the layer), a cell's sigma the largest of its three entries, which
+/// is the T of the double spongeCells() lists (rounding to T is monotonic). After the
+/// collision: f~_i <- f~_i - sigma (f~_i - f~eq_i(1, u_inf)); a cell with sigma = 0 is skipped
+/// (the update would leave it unchanged). `on` false: no layer.
 template <class T, class MemSpace>
-struct SpongeRelax {
-  typename PdfField<T, MemSpace>::view_type f;
-  Kokkos::View<const int*, MemSpace> cells;
-  Kokkos::View<const T*, MemSpace> sigma;
-  T u[3];
-  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
-    const int c = cells(i);
-    const T s = sigma(i);
-    const T usq = T(1.5) * (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+struct SpongeProfile {
+  Kokkos::View<const T*, MemSpace> axis[3];
+  T feq[27] = {};
+  bool on = false;
+  KOKKOS_INLINE_FUNCTION T sigma(int x, int y, int z) const {
+    const T a = axis[0](x), b = axis[1](y), c = axis[2](z);
+    const T m = a > b ? a : b;
+    return m > c ? m : c;
+  }
+  /// f (27 scalars or packs) relaxed with rate s (same type as f's elements or scalar).
+  template <class V, class S>
+  KOKKOS_INLINE_FUNCTION void relax(V* f, const S& s) const {
     WINGBEAT_UNROLL
-    for (int n = 0; n < 27; ++n) {
-      const T cu = T(D3Q27::cx(n)) * u[0] + T(D3Q27::cy(n)) * u[1] + T(D3Q27::cz(n)) * u[2];
-      const T feq = T(D3Q27::w(n)) * (T(3) * cu + T(4.5) * cu * cu - usq);
-      f(c, n) -= s * (f(c, n) - feq);
-    }
+    for (int n = 0; n < 27; ++n) f[n] -= s * (f[n] - feq[n]);
   }
 };
+
+/// The profile of block b (sigma per axis coordinate, far-field equilibrium); off when the
+/// spec has no cells or every face is periodic.
+template <class T, class MemSpace>
+SpongeProfile<T, MemSpace> makeSpongeProfile(const Box& b, const FaceSet& faces, const SpongeSpec& s) {
+  SpongeProfile<T, MemSpace> p;
+  const int n[3] = {b.nx, b.ny, b.nz};
+  bool any = false;
+  for (int a = 0; a < 3; ++a) {
+    Kokkos::View<T*, MemSpace> v("wingbeat::spongeSigmaAxis", n[a]);
+    auto h = Kokkos::create_mirror_view(v);
+    for (int q = 0; q < n[a]; ++q) {
+      double sg = 0;
+      const int dist[2] = {q, n[a] - 1 - q};
+      for (int side = 0; side < 2; ++side) {
+        if (s.cells <= 0 || faces.kind[2 * a + side] == FaceKind::Periodic || dist[side] >= s.cells) continue;
+        const double r = double(s.cells - dist[side]) / s.cells;
+        sg = std::max(sg, s.strength * r * r);
+      }
+      h(q) = T(sg);
+      any = any || sg > 0;
+    }
+    Kokkos::deep_copy(v, h);
+    p.axis[a] = v;
+  }
+  const T u[3] = {T(s.velocity[0]), T(s.velocity[1]), T(s.velocity[2])};
+  const T usq = T(1.5) * (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  for (int k = 0; k < 27; ++k) {
+    const T cu = T(D3Q27::cx(k)) * u[0] + T(D3Q27::cy(k)) * u[1] + T(D3Q27::cz(k)) * u[2];
+    p.feq[k] = T(D3Q27::w(k)) * (T(3) * cu + T(4.5) * cu * cu - usq);
+  }
+  p.on = any;
+  return p;
+}
 
 }  // namespace wingbeat::kernels::refinement

@@ -29,12 +29,14 @@
 #include "kernels/lattice/Macroscopic.hpp"
 #include "kernels/stream/StreamCollide.hpp"
 #include "kernels/boundary/FaceBoundary.hpp"
+#include "kernels/boundary/FaceStep.hpp"
 #include "kernels/collision/Registry.hpp"
 #include "kernels/refinement/RohdeInterface.hpp"
 #include "kernels/refinement/InterfaceScheme.hpp"
 #include "kernels/refinement/LevelScaling.hpp"
 #include "kernels/refinement/LagravaInterface.hpp"
 #include "kernels/boundary/Sponge.hpp"
+#include "kernels/lattice/PhaseTimer.hpp"
 
 namespace wingbeat::kernels::refinement {
 
@@ -129,17 +131,12 @@ class GridHierarchy {
                                         "; the rescaled interface needs |tau - 1| >= 0.02 on both sides (a rate-1 "
                                         "collision erases the non-equilibrium); change tau or use interface = rohde");
         v.neqScale = neqScaleCoarseToFine(v.tau, levels_[l + 1].tau);
+        v.parents = toDevice("wingbeat::refinement::ringParents", ringParents(v.block, v.nest));
       }
     }
     levels_[0].walls = toDevice("wingbeat::refinement::wallCells", wallCells(levels_[0].block, spec.faces));
-    std::vector<int> sc;
-    std::vector<double> sg;
-    spongeCells(levels_[0].block, spec.faces, spec.sponge, sc, sg);
-    sponge_ = toDevice("wingbeat::refinement::spongeCells", sc);
-    spongeSigma_ = Kokkos::View<T*, mem_space>("wingbeat::refinement::spongeSigma", sg.size());
-    auto h = Kokkos::create_mirror_view(spongeSigma_);
-    for (std::size_t i = 0; i < sg.size(); ++i) h(i) = T(sg[i]);
-    Kokkos::deep_copy(spongeSigma_, h);
+    faceStep_ = FaceStep<T, ExecSpace>(levels_[0].block, spec.faces, FaceProfiles<T, mem_space>{});
+    sponge_ = makeSpongeProfile<T, mem_space>(levels_[0].block, spec.faces, spec.sponge);
     if (rohde())
       buildRohdeSchedule(0, 1);
     else
@@ -272,9 +269,9 @@ class GridHierarchy {
     s.ownCells = s.activeCells;
     if (l + 1 < levels()) s.ownCells -= std::int64_t(v.nest.nc[0]) * v.nest.nc[1] * v.nest.nc[2];
     const std::int64_t lists = v.ghost.extent(0) + v.ring.extent(0) + v.walls.extent(0) +
-                               (l == 0 ? sponge_.extent(0) : 0);
+                               0;
     s.bytes = 2 * std::int64_t(v.a.storage.extent(0)) * sizeof(T) + 4 * lists +
-              (l == 0 ? std::int64_t(spongeSigma_.extent(0) * sizeof(T)) : 0);
+              (l == 0 && sponge_.on ? std::int64_t((v.block.nx + v.block.ny + v.block.nz) * sizeof(T)) : 0);
     s.updatesPerCoarseStep = (std::int64_t(1) << l) * (s.blockCells + std::int64_t(v.ring.extent(0) + v.walls.extent(0)));
     return s;
   }
@@ -294,6 +291,7 @@ class GridHierarchy {
     IndexView ghost;    // own ghost ring (l > 0), outer layer first
     int outerGhosts = 0;  // outer-layer cells at the front of `ghost`
     IndexView ring;     // coarse ring of level l+1 (if any; Rohde scheme)
+    IndexView parents;  // coarse ring cells of level l+1, parents of its ghosts (if any; rescaled)
     IndexView walls;    // level 0 wall-face cells
   };
 
@@ -343,26 +341,29 @@ class GridHierarchy {
   /// Ghost ring of level l+1 from level l. Rohde: from l's state at t (before l's own step).
   /// Rescaled: l has stepped already (b = t, a = t+1); blend at t + sub/2.
   void explode(int l, int sub) {
+    kernels::PhaseScope timed(kernels::Phase::Explode);
     Level& v = levels_[l];
     Level& f = levels_[l + 1];
-    const auto range = Kokkos::RangePolicy<ExecSpace>(space_, 0, f.ghost.extent(0));
     if (rohde()) {
       Explode<T, mem_space> ex{v.a.f, f.a.f, f.ghost, v.block, f.block, v.nest, spec_.linearExplosion};
-      Kokkos::parallel_for("wingbeat::refinement::Explode", range, ex);
+      Kokkos::parallel_for("wingbeat::refinement::Explode", Kokkos::RangePolicy<ExecSpace>(space_, 0, f.ghost.extent(0)), ex);
       return;
     }
-    ExplodeRescaled<T, mem_space> ex{v.b.f, v.a.f, f.a.f, f.ghost, v.block, f.block, v.nest, T(0.5 * sub), T(v.neqScale)};
-    Kokkos::parallel_for("wingbeat::refinement::ExplodeRescaled", range, ex);
+    ExplodeRescaled<T, mem_space> ex{v.b.f, v.a.f, f.a.f, v.parents, v.block, f.block, v.nest, T(0.5 * sub), T(v.neqScale)};
+    Kokkos::parallel_for("wingbeat::refinement::ExplodeRescaled",
+                         Kokkos::RangePolicy<ExecSpace>(space_, 0, v.parents.extent(0)), ex);
   }
   /// Covered cells of level l (its current state a) from level l+1's current state.
   /// Rescaled: point values (RestrictPoint, via the plain means in l's b, free then) with
   /// the non-equilibrium scaled by 1 / s_cf. Rohde: plain means into `into` (output only).
   void restrict(int l, field_type* into = nullptr) {
+    kernels::PhaseScope timed(kernels::Phase::Restrict);
     Level& v = levels_[l];
     Level& f = levels_[l + 1];
     const int* lo = v.nest.lo;
     const int* nc = v.nest.nc;
-    const auto covered = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3>>(space_, {lo[0], lo[1], lo[2]},
+    // x fastest: the children of neighbouring work items are contiguous in the fine field
+    const auto covered = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left>>(space_, {lo[0], lo[1], lo[2]},
                                                                             {lo[0] + nc[0], lo[1] + nc[1], lo[2] + nc[2]});
     field_type& means = rohde() ? (into ? *into : v.a) : v.b;
     Kokkos::parallel_for("wingbeat::refinement::Restrict", covered,
@@ -380,24 +381,27 @@ class GridHierarchy {
     if (l == finest() && beforeStream) beforeStream(v.a);
     withCollision(spec_.collision, [&](auto op) {
       using Op = decltype(op);
-      streamCollide<T, Op>(space_, v.a, v.b, v.params);
-      if (l == 0 && v.walls.extent(0) > 0) {
-        WallStreamCollide<T, Op, mem_space> k{v.a.f, v.b.f, v.walls, v.block, {}, {}, v.params};
-        for (int face = 0; face < 6; ++face) {
-          k.wall[face] = int(spec_.faces.kind[face]);
-          for (int d = 0; d < 3; ++d) k.uw[face][d] = T(spec_.faces.velocity[face][d]);
-        }
-        Kokkos::parallel_for(std::string("wingbeat::WallStreamCollide<") + Op::name + ">",
-                             Kokkos::RangePolicy<ExecSpace>(space_, 0, v.walls.extent(0)), k);
+      {
+        kernels::PhaseScope timed(kernels::Phase::Bulk);
+        if (l == 0)
+          streamCollide<T, Op>(space_, v.a, v.b, v.params, sponge_, faceStep_.interiorRows());
+        else
+          streamCollide<T, Op>(space_, v.a, v.b, v.params);
+      }
+      if (l == 0 && !faceStep_.empty()) {
+        kernels::PhaseScope timed(kernels::Phase::Faces);
+        faceStep_.template run<Op>(space_, v.a, v.b, v.params, sponge_);
       }
       if (l > 0 && rohde()) {
         // first sub-step: the inner layer keeps the bulk kernel's pull + collide (complete pull)
         const int n = spec_.collideInnerGhosts && sub == 0 ? v.outerGhosts : int(v.ghost.extent(0));
+        kernels::PhaseScope timed(kernels::Phase::Explode);
         GhostStream<T, mem_space> gs{v.a.f, v.b.f, v.ghost, v.block};
         Kokkos::parallel_for("wingbeat::refinement::GhostStream", Kokkos::RangePolicy<ExecSpace>(space_, 0, n), gs);
       }
       if (child && rohde()) {
         Level& f = levels_[l + 1];
+        kernels::PhaseScope timed(kernels::Phase::Restrict);
         CoalesceCollide<T, Op, mem_space> cc{v.a.f, v.b.f, f.a.f, v.ring, v.block, f.block, v.nest, v.params};
         Kokkos::parallel_for(std::string("wingbeat::refinement::CoalesceCollide<") + Op::name + ">",
                              Kokkos::RangePolicy<ExecSpace>(space_, 0, v.ring.extent(0)), cc);
@@ -405,11 +409,6 @@ class GridHierarchy {
       }
     });
     std::swap(v.a, v.b);
-    if (l == 0 && sponge_.extent(0) > 0) {
-      SpongeRelax<T, mem_space> sr{v.a.f, sponge_, spongeSigma_,
-                                   {T(spec_.sponge.velocity[0]), T(spec_.sponge.velocity[1]), T(spec_.sponge.velocity[2])}};
-      Kokkos::parallel_for("wingbeat::refinement::Sponge", Kokkos::RangePolicy<ExecSpace>(space_, 0, sponge_.extent(0)), sr);
-    }
     if (l == finest()) {
       ++finestSteps_;
       if (afterFinestStep) afterFinestStep(finestSteps_);
@@ -419,8 +418,8 @@ class GridHierarchy {
   HierarchySpec spec_;
   ExecSpace space_{};
   std::vector<Level> levels_;
-  IndexView sponge_;
-  Kokkos::View<T*, mem_space> spongeSigma_;
+  SpongeProfile<T, mem_space> sponge_;  ///< level 0's absorbing layer, fused into its collision
+  FaceStep<T, ExecSpace> faceStep_;     ///< level 0's face cells (kernels/boundary/FaceStep.hpp)
   std::int64_t coarseSteps_ = 0, finestSteps_ = 0;
   std::vector<Action> schedule_;  ///< one level-0 step, linearised
   int cursor_ = 0;                ///< next action of schedule_

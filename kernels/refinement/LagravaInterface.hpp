@@ -37,6 +37,7 @@
 // tests/validation/test_RefinementTaylorGreen.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <vector>
 #include "kernels/lattice/D3Q27.hpp"
 #include "kernels/lattice/PdfField.hpp"
 #include "kernels/lattice/Unroll.hpp"
@@ -171,31 +172,80 @@ KOKKOS_INLINE_FUNCTION auto quadraticProfile(const V& v, const Box& b, int px, i
          ox * oy * hxy + ox * oz * hxz + oy * oz * hyz;
 }
 
+/// Coarse ring cells R (parents of the fine ghost ring: in the fine block's footprint, not
+/// covered), coarse block indices; host list built once at set-up. Each has exactly 8
+/// children, all fine ghost cells (the ghost ring is Nest::ghost = 2 fine cells = 1 coarse cell).
+inline std::vector<int> ringParents(const Box& coarse, const Nest& nest) {
+  std::vector<int> out;
+  for (int z = nest.lo[2] - 1; z <= nest.lo[2] + nest.nc[2]; ++z)
+    for (int y = nest.lo[1] - 1; y <= nest.lo[1] + nest.nc[1]; ++y)
+      for (int x = nest.lo[0] - 1; x <= nest.lo[0] + nest.nc[0]; ++x)
+        if (!nest.covered(x, y, z)) out.push_back(coarse.index(x, y, z));
+  return out;
+}
+
+/// The quadratic profile of quadraticProfile() with its central differences about one parent
+/// taken once, so that the 8 children at offsets (+-1/4)^3 share them (same arithmetic per
+/// child, so the same values as quadraticProfile()).
+template <class T>
+struct QuadraticStencil {
+  T f0, gx, gy, gz, lx, ly, lz, hxy, hxz, hyz;
+  template <class V>
+  KOKKOS_INLINE_FUNCTION QuadraticStencil(const V& v, const Box& b, int px, int py, int pz, int n) {
+    const auto at = [&](int dx, int dy, int dz) -> T { return v(b.index(px + dx, py + dy, pz + dz), n); };
+    f0 = at(0, 0, 0);
+    const T xp = at(1, 0, 0), xm = at(-1, 0, 0), yp = at(0, 1, 0), ym = at(0, -1, 0), zp = at(0, 0, 1), zm = at(0, 0, -1);
+    gx = xp - xm, gy = yp - ym, gz = zp - zm;
+    lx = xp - T(2) * f0 + xm, ly = yp - T(2) * f0 + ym, lz = zp - T(2) * f0 + zm;
+    hxy = T(0.25) * (at(1, 1, 0) - at(1, -1, 0) - at(-1, 1, 0) + at(-1, -1, 0));
+    hxz = T(0.25) * (at(1, 0, 1) - at(1, 0, -1) - at(-1, 0, 1) + at(-1, 0, -1));
+    hyz = T(0.25) * (at(0, 1, 1) - at(0, 1, -1) - at(0, -1, 1) + at(0, -1, -1));
+  }
+  KOKKOS_INLINE_FUNCTION T at(T ox, T oy, T oz) const {
+    return f0 + T(0.5) * (ox * gx + oy * gy + oz * gz) + T(0.5) * (ox * ox * lx + oy * oy * ly + oz * oz * lz) +
+           ox * oy * hxy + ox * oz * hxz + oy * oz * hyz;
+  }
+};
+
 /// Step 3: rebuild every fine ghost cell from the coarse post-collision states `now` (t) and
 /// `next` (t+1), blended (1 - theta) now + theta next (linear in time), the quadratic profile
-/// in space (third order), then the Hermite non-equilibrium scaled by `scale` = s_cf.
+/// in space (third order), then the Hermite non-equilibrium scaled by `scale` = s_cf. One work
+/// item per ring parent (ringParents()): its stencil is read once for its 8 children.
 template <class T, class MemSpace>
 struct ExplodeRescaled {
   using view_type = typename PdfField<T, MemSpace>::view_type;
   view_type now, next, fine;
-  Kokkos::View<const int*, MemSpace> ghost;
+  Kokkos::View<const int*, MemSpace> parents;
   Box coarseBox, fineBox;
   Nest nest;
   T theta = 0, scale = 1;
   KOKKOS_INLINE_FUNCTION void operator()(int i) const {
-    const int g = ghost(i);
-    const int x = g % fineBox.nx, y = (g / fineBox.nx) % fineBox.ny, z = g / (fineBox.nx * fineBox.ny);
-    const int px = nest.parentOf(x, 0), py = nest.parentOf(y, 1), pz = nest.parentOf(z, 2);
-    const T ox = (x % 2) ? T(0.25) : T(-0.25), oy = (y % 2) ? T(0.25) : T(-0.25), oz = (z % 2) ? T(0.25) : T(-0.25);
-    T f[27];
+    const int p = parents(i);
+    const int px = p % coarseBox.nx, py = (p / coarseBox.nx) % coarseBox.ny, pz = p / (coarseBox.nx * coarseBox.ny);
+    const int bx = nest.firstChild(px, 0), by = nest.firstChild(py, 1), bz = nest.firstChild(pz, 2);
+    T f[8][27];
     for (int n = 0; n < 27; ++n) {
-      T v = quadraticProfile(now, coarseBox, px, py, pz, n, ox, oy, oz);
-      if (theta != T(0)) v += theta * (quadraticProfile(next, coarseBox, px, py, pz, n, ox, oy, oz) - v);
-      f[n] = v;
+      const QuadraticStencil<T> a(now, coarseBox, px, py, pz, n);
+      if (theta != T(0)) {
+        const QuadraticStencil<T> b(next, coarseBox, px, py, pz, n);
+        for (int k = 0; k < 8; ++k) {
+          const T ox = (k & 1) ? T(0.25) : T(-0.25), oy = (k & 2) ? T(0.25) : T(-0.25), oz = (k & 4) ? T(0.25) : T(-0.25);
+          const T v = a.at(ox, oy, oz);
+          f[k][n] = v + theta * (b.at(ox, oy, oz) - v);
+        }
+      } else {
+        for (int k = 0; k < 8; ++k) {
+          const T ox = (k & 1) ? T(0.25) : T(-0.25), oy = (k & 2) ? T(0.25) : T(-0.25), oz = (k & 4) ? T(0.25) : T(-0.25);
+          f[k][n] = a.at(ox, oy, oz);
+        }
+      }
     }
-    scaleHermiteNonEquilibrium(f, scale);
-    WINGBEAT_UNROLL
-    for (int n = 0; n < 27; ++n) fine(g, n) = f[n];
+    for (int k = 0; k < 8; ++k) {
+      scaleHermiteNonEquilibrium(f[k], scale);
+      const int g = fineBox.index(bx + (k & 1), by + ((k >> 1) & 1), bz + ((k >> 2) & 1));
+      WINGBEAT_UNROLL
+      for (int n = 0; n < 27; ++n) fine(g, n) = f[k][n];
+    }
   }
 };
 

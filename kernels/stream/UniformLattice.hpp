@@ -9,7 +9,9 @@
 #include "kernels/lattice/Macroscopic.hpp"
 #include "kernels/stream/StreamCollide.hpp"
 #include "kernels/boundary/FaceBoundary.hpp"
+#include "kernels/boundary/FaceStep.hpp"
 #include "kernels/collision/Registry.hpp"
+#include "kernels/lattice/PhaseTimer.hpp"
 
 namespace wingbeat::kernels {
 
@@ -23,13 +25,7 @@ class UniformLattice {
   UniformLattice(const Box& box, const FaceSet& faces, CollisionKind collision)
       : box_(box), faces_(faces), collision_(collision),
         a_("wingbeat::pdfA", box), b_("wingbeat::pdfB", box),
-        profiles_(FaceProfiles<T, mem_space>::make(box, faces)) {
-    const auto host = wallCells(box, faces);
-    wallCells_ = Kokkos::View<int*, mem_space>("wingbeat::wallCells", host.size());
-    auto h = Kokkos::create_mirror_view(wallCells_);
-    for (std::size_t i = 0; i < host.size(); ++i) h(i) = host[i];
-    Kokkos::deep_copy(wallCells_, h);
-  }
+        profiles_(FaceProfiles<T, mem_space>::make(box, faces)), faceStep_(box, faces, profiles_) {}
 
   const Box& box() const { return box_; }
   CollisionKind collision() const { return collision_; }
@@ -40,7 +36,7 @@ class UniformLattice {
   /// Bytes per cell kept (both copies) and moved per cell update (bulk).
   static constexpr std::size_t bytesPerCellStored() { return 2 * field_type::bytesPerCell(); }
   static constexpr std::size_t bytesPerCellMoved() { return 2 * field_type::bytesPerCell(); }
-  std::int64_t wallCellCount() const { return wallCells_.extent(0); }
+  std::int64_t wallCellCount() const { return faceStep_.cellCount(); }
 
   /// One time step. `beforeStream(src)` runs on the source copy (post-collision state of the
   /// last step) before the bulk kernel: moving-body boundaries write their bounce-back
@@ -49,20 +45,20 @@ class UniformLattice {
     if (beforeStream) beforeStream(a_);
     withCollision(collision_, [&](auto op) {
       using Op = decltype(op);
-      streamCollide<T, Op>(space_, a_, b_, p);
-      if (wallCells_.extent(0) > 0) {
-        WallStreamCollide<T, Op, mem_space> k{a_.f, b_.f, wallCells_, box_, {}, {}, p};
-        for (int face = 0; face < 6; ++face) {
-          k.wall[face] = int(faces_.kind[face]);
-          for (int d = 0; d < 3; ++d) k.uw[face][d] = T(faces_.velocity[face][d]);
-        }
-        k.profiles = profiles_;
-        Kokkos::parallel_for(std::string("wingbeat::WallStreamCollide<") + Op::name + ">",
-                             Kokkos::RangePolicy<ExecSpace>(space_, 0, wallCells_.extent(0)), k);
+      {
+        kernels::PhaseScope timed(kernels::Phase::Bulk);
+        streamCollide<T, Op>(space_, a_, b_, p, sponge_, faceStep_.interiorRows());
+      }
+      if (!faceStep_.empty()) {
+        kernels::PhaseScope timed(kernels::Phase::Faces);
+        faceStep_.template run<Op>(space_, a_, b_, p, sponge_);
       }
     });
     std::swap(a_, b_);
   }
+
+  /// Absorbing layer applied in every step after the collision (kernels/boundary/Sponge.hpp).
+  void setSponge(const refinement::SpongeProfile<T, mem_space>& s) { sponge_ = s; }
 
   void fence() const { space_.fence(); }
   const ExecSpace& space() const { return space_; }
@@ -74,8 +70,9 @@ class UniformLattice {
   CollisionKind collision_;
   ExecSpace space_{};
   field_type a_, b_;
-  Kokkos::View<int*, mem_space> wallCells_;
   FaceProfiles<T, mem_space> profiles_;  ///< per-cell inlet velocities (kernels/boundary/InletProfile.hpp)
+  FaceStep<T, ExecSpace> faceStep_;     ///< the face cells (kernels/boundary/FaceStep.hpp)
+  refinement::SpongeProfile<T, mem_space> sponge_;
 };
 
 }  // namespace wingbeat::kernels

@@ -30,6 +30,7 @@
 #include "output/ImageLevel.hpp"
 #include "output/LevelSampling.hpp"
 #include "src/flow/UnitConverter.hpp"
+#include "kernels/lattice/PhaseTimer.hpp"
 
 namespace wingbeat {
 
@@ -227,6 +228,7 @@ std::vector<output::ImageLevel> flowSnapshot(const ExecSpace& space,
                                              const geometry::LatticeFrame& frame, const UnitConverter& units,
                                              const output::SamplingOptions& sampling, const FlowFieldOptions& opt = {},
                                              Kokkos::View<const std::uint8_t*, typename ExecSpace::memory_space> solid = {}) {
+  kernels::PhaseScope timed(kernels::Phase::Output);
   output::LevelGeometry g;
   g.node0_m = {frame.origin_m[0], frame.origin_m[1], frame.origin_m[2]};
   g.dx_m = frame.dx_m;
@@ -263,6 +265,7 @@ template <class T, class ExecSpace>
 std::vector<output::ImageLevel> flowSnapshot(const kernels::refinement::GridHierarchy<T, ExecSpace>& h,
                                              const geometry::LatticeFrame& frame0, double rho0_kgm3,
                                              const output::SamplingOptions& sampling, const FlowFieldOptions& opt = {}) {
+  kernels::PhaseScope timed(kernels::Phase::Output);
   const auto gs = levelGeometries(h, frame0);
   std::vector<output::ImageLevel> out;
   for (const auto& s : output::planSampling(gs, sampling)) {

@@ -34,6 +34,7 @@
 #include "kernels/boundary/Reconstruction.hpp"
 #include "kernels/boundary/InterpolatedBounceBack.hpp"
 #include "kernels/lattice/PdfField.hpp"
+#include "kernels/lattice/PhaseTimer.hpp"
 
 namespace wingbeat {
 
@@ -69,7 +70,10 @@ class MovingBodies {
     bool anyPlate = false;
     for (const auto& b : bodies_) anyPlate = anyPlate || !b.shape.closed();
     if (anyPlate) plateSide_ = Kokkos::View<std::uint8_t*, Mem>("wingbeat::plateSide", frame.box.cells());
-    for (const auto& b : bodies_) device_.push_back(b.shape.template toDevice<Mem>());
+    for (const auto& b : bodies_) {
+      device_.push_back(b.shape.template toDevice<Mem>());
+      plateEdges_.push_back(geometry::makePlateEdgeGrid(device_.back(), kPlateEdgeBlendCells * frame.dx_m));
+    }
     // initial solid cells (not charged to the body)
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       const auto m = bodies_[b].motion(0.0);
@@ -94,6 +98,7 @@ class MovingBodies {
   /// Bodies at their pose of t_s: masks, links, bounce-back values and the loads at t_s, from
   /// `state` (the post-collision state the next pull step reads). Call scatter() next.
   void prepare(field_type& state, double t) {
+    kernels::PhaseScope timedLoads(kernels::Phase::Loads);  // host work and round trips not timed below
     const double fScale = rho0_ * std::pow(frame_.dx_m, 4) / (frame_.dt_s * frame_.dt_s);  // N per lattice force
     kernels::BodyLoadFrame lf;
     lf.count = int(bodies_.size());
@@ -112,6 +117,7 @@ class MovingBodies {
         lf.origin[b][d] = o[d];
         lf.normal[b][d] = bodies_[b].shape.closed() ? 0.0 : n[d];
       }
+      kernels::PhaseScope timedRefill(kernels::Phase::Refill);
       if (bodies_[b].shape.closed()) {
         const auto& bd = bands.back();
         copyBand(bd);
@@ -141,8 +147,13 @@ class MovingBodies {
       opt.solidMask = mask_;
       opt.plateEdgeBlend_cells = kPlateEdgeBlendCells;
       for (int d = 0; d < 3; ++d) opt.periodic[d] = periodic_[d];
-      for (std::size_t b = 0; b < bodies_.size(); ++b)
-        geometry::findLinks(space_, device_[b], motions[b].pod(), frame_, int(b), bands[b], links_, opt);
+      {
+        kernels::PhaseScope timed(kernels::Phase::Links);
+        for (std::size_t b = 0; b < bodies_.size(); ++b) {
+          opt.plateEdges = plateEdges_[b];
+          geometry::findLinks(space_, device_[b], motions[b].pod(), frame_, int(b), bands[b], links_, opt);
+        }
+      }
       int count = 0, overflow = 0;
       Kokkos::deep_copy(count, links_.count);
       Kokkos::deep_copy(overflow, links_.overflow);
@@ -151,7 +162,10 @@ class MovingBodies {
       growLinks(2 * count);
     }
     kernels::BodyLoads bl[kernels::kMaxBodies];
-    kernels::bounceValues<T>(space_, state, links_, fb_, lf, bl);
+    {
+      kernels::PhaseScope timed(kernels::Phase::BounceBack);  // bounce values and the fused load reduction
+      kernels::bounceValues<T>(space_, state, links_, fb_, lf, bl);
+    }
     spreadSwept(extra);
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
       BodyLoadsSI& L = loads_[b];
@@ -175,7 +189,10 @@ class MovingBodies {
   static constexpr int kSweptSpreadSteps = 16;
 
   /// The bounce-back values of the last prepare() into the source copy `a` of the pull step.
-  void scatter(field_type& a) { kernels::scatterBounceValues<T>(space_, a, links_, fb_); }
+  void scatter(field_type& a) {
+    kernels::PhaseScope timed(kernels::Phase::BounceBack);
+    kernels::scatterBounceValues<T>(space_, a, links_, fb_);
+  }
 
   Eigen::Vector3d toCells(const Eigen::Vector3d& X_m) const {
     return Eigen::Vector3d((X_m[0] - frame_.origin_m[0]) / frame_.dx_m, (X_m[1] - frame_.origin_m[1]) / frame_.dx_m,
@@ -230,6 +247,7 @@ class MovingBodies {
   double rho0_;
   std::vector<BodySpec> bodies_;
   std::vector<geometry::DeviceShape<Mem>> device_;
+  std::vector<geometry::PlateEdgeGrid<Mem>> plateEdges_;  ///< plates' outline edge lists (links)
   Kokkos::View<std::uint8_t*, Mem> mask_, oldMask_, plateSide_;
   kernels::BoundaryLinks<Mem> links_;
   Kokkos::View<T*, Mem> fb_;

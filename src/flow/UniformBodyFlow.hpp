@@ -1,7 +1,7 @@
 // Implements: a uniform-grid flow with moving rigid bodies, advanced step by step: the bodies'
 // masks, links, bounce-back values and loads at t_n (src/flow/MovingBodies.hpp), then the bulk
 // stream-collide with face boundaries (kernels/stream/UniformLattice.hpp) and an optional absorbing
-// layer along the non-periodic faces (kernels/boundary/Sponge.hpp).
+// layer along the non-periodic faces (kernels/boundary/Sponge.hpp, fused into the collision).
 // Loads in SI: force [N] and moment about the body's reference point x_O [N m], lattice frame.
 // Test: tests/validation/test_MovingBodies.cpp
 #pragma once
@@ -41,19 +41,10 @@ class UniformBodyFlow {
     std::vector<int> cells;
     std::vector<double> sigma;
     kernels::refinement::spongeCells(frame_.box, lat_.faces(), spec, cells, sigma);
-    spongeCells_ = Kokkos::View<int*, Mem>("wingbeat::spongeCells", cells.size());
-    spongeSigma_ = Kokkos::View<T*, Mem>("wingbeat::spongeSigma", sigma.size());
-    auto hc = Kokkos::create_mirror_view(spongeCells_);
-    auto hs = Kokkos::create_mirror_view(spongeSigma_);
-    for (std::size_t i = 0; i < cells.size(); ++i) {
-      hc(i) = cells[i];
-      hs(i) = T(sigma[i]);
-    }
-    Kokkos::deep_copy(spongeCells_, hc);
-    Kokkos::deep_copy(spongeSigma_, hs);
-    sponge_ = spec;
+    spongeCellCount_ = cells.size();
+    lat_.setSponge(kernels::refinement::makeSpongeProfile<T, Mem>(frame_.box, lat_.faces(), spec));
   }
-  std::size_t spongeCellCount() const { return spongeCells_.extent(0); }
+  std::size_t spongeCellCount() const { return spongeCellCount_; }
 
   /// Uniform initial state at velocity u (m/s, lattice frame) and rho0.
   void initialiseUniform(const Eigen::Vector3d& u_mps) {
@@ -80,11 +71,6 @@ class UniformBodyFlow {
   void advance() {
     if (!prepared_) throw std::logic_error("UniformBodyFlow::advance() without prepare()");
     lat_.step(params_, [&](typename Lattice::field_type& a) { coupling_.scatter(a); });
-    if (spongeCells_.extent(0) > 0) {
-      kernels::refinement::SpongeRelax<T, Mem> k{lat_.state().f, spongeCells_, spongeSigma_,
-                                                 {T(sponge_.velocity[0]), T(sponge_.velocity[1]), T(sponge_.velocity[2])}};
-      Kokkos::parallel_for("wingbeat::BodyFlowSponge", Kokkos::RangePolicy<ExecSpace>(lat_.space(), 0, spongeCells_.extent(0)), k);
-    }
     prepared_ = false;
     ++step_;
   }
@@ -103,9 +89,7 @@ class UniformBodyFlow {
   Lattice lat_;
   MovingBodies<T, ExecSpace> coupling_;
   kernels::CollisionParams<T> params_;
-  kernels::refinement::SpongeSpec sponge_;
-  Kokkos::View<int*, Mem> spongeCells_;
-  Kokkos::View<T*, Mem> spongeSigma_;
+  std::size_t spongeCellCount_ = 0;
   std::int64_t step_ = 0;
   bool prepared_ = false;
 };

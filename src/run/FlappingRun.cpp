@@ -31,6 +31,7 @@
 #include "src/flow/NestedBodyFlow.hpp"
 #include "src/flow/LbmWingBackend.hpp"
 #include "src/cli/PlotCommand.hpp"
+#include "src/flow/PhaseTiming.hpp"
 #include "src/run/FlappingSetup.hpp"
 #include "src/run/FlowDivergence.hpp"
 #include "src/run/MemoryEstimate.hpp"
@@ -419,7 +420,7 @@ void printCaseLine(const FlappingCase& c, const Plan& p, const Flow& f) {
 
 /// How the step loop ended.
 struct Outcome {
-  std::string status = "finished";  ///< finished | diverged | interrupted | failed
+  std::string status = "finished";  ///< finished | diverged | interrupted | failed | stopped
   std::string failure;
   int signal = 0;
   double loopWall_s = 0, mlups = 0;
@@ -443,6 +444,7 @@ nlohmann::json buildSummary(const FlappingCase& c, const Plan& p, const Flow& f,
   j["reynolds"] = p.Re;
   j["wall_s"] = wall_s;
   j["mlups"] = o.mlups;
+  j["timing"] = flow::phaseTimingJson();
   j["grid"] = f.grid;
   j["t_end_s"] = ts.size() ? ts.t_s.back() : 0.0;
   if (vtk) j["vtk"] = {{"snapshots", vtk->snapshots()}, {"bytes", double(vtk->totalBytes())}};
@@ -502,6 +504,7 @@ std::string lossOfLoadsMessage(const FlappingCase& c, const Plan& p, const coupl
 /// run as "failed" with its message, so the outputs so far are still written.
 bool advanceOrFail(coupling::FsiDriver& driver, Outcome& o) {
   try {
+    kernels::PhaseScope timed(kernels::Phase::PitchOde);  // the backend's loads and the hooks time themselves
     return driver.advance();
   } catch (const std::exception& e) {
     o.status = "failed";
@@ -511,9 +514,11 @@ bool advanceOrFail(coupling::FsiDriver& driver, Outcome& o) {
 }
 
 /// Runs the coupled steps to the end, a stop signal, a divergence or non-finite loads.
-Outcome march(const FlappingCase& c, const Plan& p, const Flow& f, coupling::FsiDriver& driver, bool quiet,
+Outcome march(const FlappingCase& c, const Plan& p, const Flow& f, coupling::FsiDriver& driver, const RunOptions& opt,
               const std::function<void(Outcome)>& publish) {
   Outcome o;
+  const bool quiet = opt.quiet;
+  flow::startPhaseTiming();
   Progress progress(quiet, driver.totalSteps(), p.T);
   Republisher republish(p.stepsPerPeriod, p.totalSteps);
   const auto tl = std::chrono::steady_clock::now();
@@ -537,6 +542,7 @@ Outcome march(const FlappingCase& c, const Plan& p, const Flow& f, coupling::Fsi
       o.failure = fmt::format("stopped by signal {} after step {} of {} (t = {:.4g} ms, period {:.2f})", sig, n,
                               driver.totalSteps(), n * p.s.dt_s * 1e3, n * p.s.dt_s / p.T);
     }
+    if (o.status == "finished" && opt.maxSteps > 0 && n >= opt.maxSteps) o.status = "stopped";
     if (o.status != "finished") break;
     progress.update(n, n * p.s.dt_s, driver.pitch().theta_rad(), ts.size() ? ts.lift_N.back() : 0, w, o.mlups);
     if (republish.due(n) && n < driver.totalSteps()) {
@@ -548,6 +554,7 @@ Outcome march(const FlappingCase& c, const Plan& p, const Flow& f, coupling::Fsi
   progress.done();
   if (f.advance) Kokkos::fence();
   o.loopWall_s = wallSince(tl);
+  flow::stopPhaseTiming();
   return o;
 }
 
@@ -562,6 +569,7 @@ void printResults(const FlappingCase& c, const Flow& f, const nlohmann::json& j,
              j["mean_power_hinge_mW"].get<double>());
   fmt::print("  centre of pressure y/R = {:.3f}, z/c_max = {:.3f}\n", j["cop_y_hat"].get<double>(),
              j["cop_z_hat"].get<double>());
+  if (f.cells > 0) fmt::print("  {}\n", flow::phaseTimingLine());
   fmt::print("  wall time {:.1f} s{}\n", res.wall_s, f.cells > 0 ? fmt::format(", {:.1f} MLUPS", res.mlups) : "");
   fmt::print("outputs in {}/: case.toml, timeseries.csv, summary.json{}{}\n", res.outDir, c.plots ? ", plots/" : "",
              vtk ? ", vtk/flow.pvd, vtk/wing.pvd" : "");
@@ -621,11 +629,12 @@ RunResult runFlappingCase(const FlappingCase& c, const RunOptions& opt) {
   auto publish = [&](Outcome o) {
     publishOutputs(dir.path(), driver.series(), finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get()));
   };
-  Outcome o = march(c, p, f, driver, opt.quiet, publish);
+  Outcome o = march(c, p, f, driver, opt, publish);
   const nlohmann::json j = finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get());
   publishOutputs(dir.path(), driver.series(), j);
 
   RunResult res{o.status, 0, 0, 0, wallSince(t0), o.mlups, dir.path().string(), o.signal};
+  if (o.status == "stopped") return res;  // a step budget (bench): no averages, nothing to report
   if (o.status != "finished") {
     if (o.status == "interrupted")
       fmt::print(stderr, "{}; summary.json (status \"interrupted\") and timeseries.csv so far in {}/; to start "

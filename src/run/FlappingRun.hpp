@@ -26,11 +26,13 @@ struct RunOptions {
   bool quiet = false;
   bool overwrite = false;  ///< replace another run's outputs in outDir (else refused)
   int threads = 1;         ///< host threads (for the run-time estimate)
+  /// > 0: stop after this many coupling steps, no cycle averages (status "stopped"; bench).
+  long maxSteps = 0;
 };
 
 /// Headline numbers of a finished run (also in summary.json).
 struct RunResult {
-  std::string status;  ///< "finished", "diverged", "interrupted" or "failed"
+  std::string status;  ///< "finished", "diverged", "interrupted", "failed" or "stopped" (RunOptions::maxSteps)
   double meanLift_uN = 0, thetaMax_deg = 0, meanPower_mW = 0, wall_s = 0, mlups = 0;
   std::string outDir;
   int signal = 0;  ///< SIGINT/SIGTERM that stopped the run ("interrupted"), else 0

@@ -363,8 +363,14 @@ TEST(RefinementKernels, RescaledTransfersAreExactForQuadraticFields) {
   Kokkos::deep_copy(ghost, hg);
   // explode at t + 1/2 (blend of q and 3 q = 2 q), no rescaling
   PdfField<double, Mem> out("out", fine);
-  Kokkos::parallel_for("test::explodeRescaled", Kokkos::RangePolicy<Exec>(0, gh.size()),
-                       ExplodeRescaled<double, Mem>{now.f, next.f, out.f, ghost, coarse, fine, nest, 0.5, 1.0});
+  const auto rp = ringParents(coarse, nest);
+  ASSERT_EQ(8 * rp.size(), gh.size());  // every ghost cell is a child of one ring parent
+  Kokkos::View<int*, Mem> parents("parents", rp.size());
+  auto hr = Kokkos::create_mirror_view(parents);
+  for (std::size_t i = 0; i < rp.size(); ++i) hr(i) = rp[i];
+  Kokkos::deep_copy(parents, hr);
+  Kokkos::parallel_for("test::explodeRescaled", Kokkos::RangePolicy<Exec>(0, rp.size()),
+                       ExplodeRescaled<double, Mem>{now.f, next.f, out.f, parents, coarse, fine, nest, 0.5, 1.0});
   // restrict: plain means into `mean`, point values into `now` (covered cells)
   const auto covered = Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(
       {nest.lo[0], nest.lo[1], nest.lo[2]}, {nest.lo[0] + nest.nc[0], nest.lo[1] + nest.nc[1], nest.lo[2] + nest.nc[2]});

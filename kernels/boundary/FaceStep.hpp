@@ -1,0 +1,191 @@
+// Implements: the box-face part of one A-B pull step (the rules of kernels/boundary/FaceBoundary.hpp)
+// split so that the bulk kernel's SIMD rows do most of it:
+//  - rows (fixed y, z) lying on a non-periodic y or z face: every cell of such a row is a
+//    face cell; they are pulled and collided W cells at a time (host packs, WallRowStreamCollide),
+//    each population by the face rule of its source (bounce-back from the cell's own opposite
+//    population, inlet equilibrium, or zero-gradient copy) or from the neighbour row; the two
+//    row-end cells, whose sources may also leave through an x face or wrap, take the scalar
+//    rule for the populations coming from x;
+//  - the x-face cells of the other rows go through the scalar WallStreamCollide;
+//  - the bulk kernel runs over the other rows only (interiorRows()).
+// Per cell the same arithmetic as WallStreamCollide, so the same values. Faces with a velocity
+// profile, and device back-ends, keep the scalar kernel over every face cell.
+// Units: lattice. Test: tests/kernels/test_WallBoundary.cpp (through UniformLattice)
+#pragma once
+#include <Kokkos_Core.hpp>
+#include <string>
+#include <type_traits>
+#include <vector>
+#include "kernels/stream/StreamCollide.hpp"
+#include "kernels/boundary/FaceBoundary.hpp"
+
+namespace wingbeat::kernels {
+
+#if defined(WINGBEAT_HAVE_HOST_PACKS)
+template <class T, class Op>
+struct WallRowStreamCollide {
+  using P = typename Pack<T>::type;
+  static constexpr int W = Pack<T>::width;
+  WallStreamCollide<T, Op, Kokkos::HostSpace> cell;  ///< the scalar rule (faces, params, sponge)
+  const T* src;
+  T* dst;
+  std::size_t stride;
+  Kokkos::View<const int*, Kokkos::HostSpace> rows;  ///< row = y + ny z
+
+  void operator()(int i) const {
+    const Box& b = cell.box;
+    const int row = rows(i), y = row % b.ny, z = row / b.ny, nx = b.nx;
+    const std::size_t off = std::size_t(nx) * row;
+    const T* base[27];
+    T add[27];
+    bool constant[27];
+    for (int n = 0; n < 27; ++n) {
+      const int cx = D3Q27::cx(n), cy = D3Q27::cy(n), cz = D3Q27::cz(n);
+      const int ys = y - cy, zs = z - cz;
+      int face = -1;
+      if (ys < 0 && cell.wall[2]) face = 2;
+      else if (ys >= b.ny && cell.wall[3]) face = 3;
+      else if (zs < 0 && cell.wall[4]) face = 4;
+      else if (zs >= b.nz && cell.wall[5]) face = 5;
+      add[n] = T(0);
+      constant[n] = false;
+      if (face < 0) {
+        base[n] = src + n * stride + std::size_t(nx) * (wrapIndex(ys, b.ny) + std::size_t(b.ny) * wrapIndex(zs, b.nz)) - cx;
+        continue;
+      }
+      const T* u = cell.uw[face];
+      const T cu = T(cx) * u[0] + T(cy) * u[1] + T(cz) * u[2];
+      if (cell.wall[face] == int(FaceKind::Wall)) {
+        base[n] = src + D3Q27::opposite(n) * stride + off;
+        add[n] = T(6.0 * D3Q27::w(n)) * cu;
+      } else if (cell.wall[face] == int(FaceKind::VelocityInlet)) {
+        const T usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        add[n] = T(D3Q27::w(n)) * (T(3) * cu + T(4.5) * cu * cu - T(1.5) * usq);
+        constant[n] = true;
+        base[n] = nullptr;
+      } else {
+        base[n] = src + n * stride + off;
+      }
+    }
+    T* rowDst = dst + off;
+    if (nx < W + 1) {
+      for (int x = 0; x < nx; ++x) cell.cellAt(x, y, z);
+      return;
+    }
+    for (int x0 = 0;; x0 += W) {
+      if (x0 + W > nx) x0 = nx - W;
+      P f[27];
+      WINGBEAT_UNROLL
+      for (int n = 0; n < 27; ++n) {
+        if (constant[n]) {
+          f[n] = P{} + add[n];
+        } else {
+          f[n] = packLoad<T>(base[n] + x0);
+          if (add[n] != T(0)) f[n] += add[n];
+        }
+      }
+      // the row ends: populations whose source leaves through an x face or wraps along x
+      if (x0 == 0)
+        for (int n = 0; n < 27; ++n)
+          if (D3Q27::cx(n) == 1) f[n][0] = cell.population(n, 0, y, z);
+      if (x0 + W == nx)
+        for (int n = 0; n < 27; ++n)
+          if (D3Q27::cx(n) == -1) f[n][W - 1] = cell.population(n, nx - 1, y, z);
+      Op::template collide<T, P>(f, cell.params);
+      spongeRelaxPack(cell.sponge, f, x0, y, z);
+      WINGBEAT_UNROLL
+      for (int n = 0; n < 27; ++n) packStore<T>(rowDst + n * stride + x0, f[n]);
+      if (x0 + W >= nx) break;
+    }
+  }
+};
+#endif
+
+/// The face cells of a block, split for the step (header): full list (scalar path), face rows,
+/// x-face cells outside them, and the rows the bulk kernel runs over.
+template <class T, class ExecSpace>
+class FaceStep {
+ public:
+  using mem_space = typename ExecSpace::memory_space;
+  using IndexView = Kokkos::View<int*, mem_space>;
+
+  FaceStep() = default;
+  FaceStep(const Box& b, const FaceSet& faces, const FaceProfiles<T, mem_space>& profiles)
+      : box_(b), faces_(faces), profiles_(profiles) {
+    const auto all = wallCells(b, faces);
+    bool anyProfile = false;
+    for (int f = 0; f < 6; ++f) anyProfile = anyProfile || profiles.has(f);
+    split_ = std::is_same_v<mem_space, Kokkos::HostSpace> && !anyProfile && !all.empty();
+#if !defined(WINGBEAT_HAVE_HOST_PACKS)
+    split_ = false;
+#endif
+    count_ = std::int64_t(all.size());
+    if (!split_) {
+      cells_ = toDevice("wingbeat::wallCells", all);
+      return;
+    }
+    bool w[6];
+    for (int k = 0; k < 6; ++k) w[k] = faces.kind[k] != FaceKind::Periodic;
+    std::vector<int> faceRows, interior, xCells;
+    for (int z = 0; z < b.nz; ++z)
+      for (int y = 0; y < b.ny; ++y) {
+        const bool onFace = (w[2] && y == 0) || (w[3] && y == b.ny - 1) || (w[4] && z == 0) || (w[5] && z == b.nz - 1);
+        (onFace ? faceRows : interior).push_back(y + b.ny * z);
+        if (onFace) continue;
+        if (w[0]) xCells.push_back(b.index(0, y, z));
+        if (w[1] && (b.nx > 1 || !w[0])) xCells.push_back(b.index(b.nx - 1, y, z));
+      }
+    rows_ = toDevice("wingbeat::wallRows", faceRows);
+    interior_ = toDevice("wingbeat::interiorRows", interior);
+    cells_ = toDevice("wingbeat::wallCellsX", xCells);
+  }
+
+  std::int64_t cellCount() const { return count_; }
+  bool empty() const { return count_ == 0; }
+  /// Rows (y + ny z) the bulk kernel must cover; empty view: all rows.
+  Kokkos::View<const int*, mem_space> interiorRows() const { return split_ ? interior_ : IndexView{}; }
+
+  /// The face part of the step src -> dst (after the bulk kernel over interiorRows()).
+  template <class Op>
+  void run(const ExecSpace& space, const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
+           const CollisionParams<T>& p, const refinement::SpongeProfile<T, mem_space>& sponge) const {
+    if (count_ == 0) return;
+    WallStreamCollide<T, Op, mem_space> k{src.f, dst.f, cells_, box_, {}, {}, p};
+    for (int face = 0; face < 6; ++face) {
+      k.wall[face] = int(faces_.kind[face]);
+      for (int d = 0; d < 3; ++d) k.uw[face][d] = T(faces_.velocity[face][d]);
+    }
+    k.profiles = profiles_;
+    k.sponge = sponge;
+    const std::string name = std::string("<") + Op::name + ">";
+    if (cells_.extent(0) > 0)
+      Kokkos::parallel_for("wingbeat::WallStreamCollide" + name, Kokkos::RangePolicy<ExecSpace>(space, 0, cells_.extent(0)), k);
+#if defined(WINGBEAT_HAVE_HOST_PACKS)
+    if constexpr (std::is_same_v<mem_space, Kokkos::HostSpace>) {
+      if (split_ && rows_.extent(0) > 0) {
+        WallRowStreamCollide<T, Op> r{k, src.data(), dst.data(), src.stride, rows_};
+        Kokkos::parallel_for("wingbeat::WallRowStreamCollide" + name,
+                             Kokkos::RangePolicy<ExecSpace>(space, 0, rows_.extent(0)), r);
+      }
+    }
+#endif
+  }
+
+ private:
+  static IndexView toDevice(const std::string& label, const std::vector<int>& host) {
+    IndexView v(label, host.size());
+    auto h = Kokkos::create_mirror_view(v);
+    for (std::size_t i = 0; i < host.size(); ++i) h(i) = host[i];
+    Kokkos::deep_copy(v, h);
+    return v;
+  }
+
+  Box box_;
+  FaceSet faces_;
+  FaceProfiles<T, mem_space> profiles_;
+  bool split_ = false;
+  std::int64_t count_ = 0;
+  IndexView cells_, rows_, interior_;
+};
+
+}  // namespace wingbeat::kernels

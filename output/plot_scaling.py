@@ -1,0 +1,115 @@
+#!/usr/bin/env python3
+"""Plots of `wingbeat bench --scaling` (src/bench/ScalingBench.hpp) from DIR/scaling.csv:
+  scaling_threads.png  MLUPS against threads (bulk kernel and coupled case) with the parallel
+                       efficiency E(T) = MLUPS(T) / (T MLUPS(1)) on a second axis;
+  scaling_size.png     MLUPS against problem size: bulk n^3 cells, coupled case cells per chord;
+  scaling_phases.png   stacked bars of the per-phase wall-time shares of the coupled points.
+Usage: plot_scaling.py DIR"""
+import csv
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+PHASES = ["bulk", "faces", "sponge", "restrict", "explode", "links", "bounce_back", "refill", "loads",
+          "pitch_ode", "output", "other"]
+
+
+def read(d):
+    with open(Path(d) / "scaling.csv") as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        for k in ("threads", "size"):
+            r[k] = int(r[k])
+        for k in r:
+            if k not in ("kind", "scan", "threads", "size"):
+                r[k] = float(r[k])
+    return rows
+
+
+def threads_plot(rows, out):
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax2 = ax.twinx()
+    for kind, style in (("bulk", "o-"), ("case", "s-")):
+        pts = sorted((r for r in rows if r["kind"] == kind and r["scan"] == "threads"), key=lambda r: r["threads"])
+        if not pts:
+            continue
+        t = [r["threads"] for r in pts]
+        label = "bulk kernel" if kind == "bulk" else "coupled case"
+        ax.plot(t, [r["mlups"] for r in pts], style, label=label)
+        ax2.plot(t, [r["parallel_efficiency"] for r in pts], style, alpha=0.4, label=label + " efficiency")
+    ax.set_xlabel("threads")
+    ax.set_ylabel("MLUPS")
+    ax2.set_ylabel("parallel efficiency")
+    ax2.set_ylim(0, 1.2)
+    ax.legend(loc="upper left")
+    ax.set_title("strong scaling")
+    fig.tight_layout()
+    fig.savefig(out / "scaling_threads.png", dpi=120)
+    plt.close(fig)
+
+
+def size_plot(rows, out):
+    fig, (a, b) = plt.subplots(1, 2, figsize=(9, 4))
+    bulk = sorted((r for r in rows if r["kind"] == "bulk" and r["scan"] == "size"), key=lambda r: r["size"])
+    case = sorted((r for r in rows if r["kind"] == "case" and r["scan"] == "size"), key=lambda r: r["size"])
+    if bulk:
+        a.plot([r["size"] ** 3 / 1e6 for r in bulk], [r["mlups"] for r in bulk], "o-")
+        for r in bulk:
+            a.annotate(f"{r['size']}³", (r["size"] ** 3 / 1e6, r["mlups"]), fontsize=8)
+        a.set_xscale("log")
+    a.set_xlabel("cells (M)")
+    a.set_ylabel("MLUPS")
+    a.set_title(f"bulk kernel, {bulk[0]['threads'] if bulk else '?'} threads")
+    if case:
+        b.plot([r["size"] for r in case], [r["mlups"] for r in case], "s-", label="coupled")
+        b.plot([r["size"] for r in case], [r["share_of_bulk"] * 100 for r in case], "^--", label="% of bulk")
+        b.legend()
+    b.set_xlabel("cells per mean chord")
+    b.set_ylabel("MLUPS / % of bulk")
+    b.set_title("coupled case")
+    fig.tight_layout()
+    fig.savefig(out / "scaling_size.png", dpi=120)
+    plt.close(fig)
+
+
+def phases_plot(rows, out):
+    case = [r for r in rows if r["kind"] == "case"]
+    if not case:
+        return
+    labels = [f"{r['scan']}\nT={r['threads']}" + (f"\nc/dx={r['size']}" if r["size"] else "") for r in case]
+    fig, ax = plt.subplots(figsize=(max(6, 0.8 * len(case) + 2), 4.5))
+    bottom = [0.0] * len(case)
+    for p in PHASES:
+        tot = [sum(r[q + "_s"] for q in PHASES) or 1.0 for r in case]
+        v = [100 * r[p + "_s"] / t for r, t in zip(case, tot)]
+        ax.bar(range(len(case)), v, bottom=bottom, label=p)
+        bottom = [x + y for x, y in zip(bottom, v)]
+    ax.set_xticks(range(len(case)))
+    ax.set_xticklabels(labels, fontsize=7)
+    ax.set_ylabel("share of wall time (%)")
+    ax.legend(fontsize=7, bbox_to_anchor=(1.01, 1), loc="upper left")
+    ax.set_title("coupled case: time per phase")
+    fig.tight_layout()
+    fig.savefig(out / "scaling_phases.png", dpi=120)
+    plt.close(fig)
+
+
+def main():
+    if len(sys.argv) != 2:
+        print(__doc__)
+        return 2
+    d = Path(sys.argv[1])
+    rows = read(d)
+    threads_plot(rows, d)
+    size_plot(rows, d)
+    phases_plot(rows, d)
+    print(f"wrote {d}/scaling_threads.png, scaling_size.png, scaling_phases.png")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,99 @@
+// Implements: src/bench/CaseBench.hpp.
+#include "src/bench/CaseBench.hpp"
+#include <Kokkos_Core.hpp>
+#include <unistd.h>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <toml++/toml.h>
+#include "src/case/CaseReader.hpp"
+#include "src/flow/Precision.hpp"
+#include "src/bench/LatticeBench.hpp"
+#include "src/cli/TomlOverride.hpp"
+#include "kernels/lattice/PhaseTimer.hpp"
+#include "src/case/FlappingCase.hpp"
+#include "src/run/FlappingRun.hpp"
+
+namespace wingbeat::bench {
+namespace fs = std::filesystem;
+
+namespace {
+
+FlappingCase readCase(const CaseBenchOptions& o) {
+  toml::table t = toml::parse_file(o.casePath);
+  for (const auto& s : o.set) {
+    const auto st = cli::parseSetting(s);
+    if (st.values.size() != 1) throw std::invalid_argument("bench --set " + s + ": give one value per key");
+    cli::assignAtPath(t, st.key, st.values[0]);
+  }
+  auto reader = CaseReader::fromString(cli::toTomlText(t), o.casePath);
+  auto c = FlappingCase::read(reader, o.casePath);
+  reader.finish();
+  if (c.backend != "lbm") throw std::invalid_argument("bench --case: " + o.casePath + " has backend = " + c.backend +
+                                                      "; the benchmark needs backend = \"lbm\"");
+  return c;
+}
+
+}  // namespace
+
+CaseBenchResult caseBench(const CaseBenchOptions& o) {
+  FlappingCase c = readCase(o);
+  c.plots = false;
+  const fs::path dir = fs::temp_directory_path() / fmt::format("wingbeat_bench_{}", ::getpid());
+  RunOptions ro;
+  ro.outDir = dir.string();
+  ro.quiet = true;
+  ro.maxSteps = o.steps;
+  const RunResult r = runFlappingCase(c, ro);
+  CaseBenchResult b;
+  {
+    std::ifstream in(dir / "summary.json");
+    const auto s = nlohmann::json::parse(in);
+    b.timing = s.at("timing");
+    b.grid = s.at("grid");
+  }
+  std::error_code ec;
+  fs::remove_all(dir, ec);
+  if (r.status == "diverged") throw std::runtime_error("bench --case: the run diverged");
+  b.mlups = r.mlups;
+  b.steps = o.steps;
+  b.loopWall_s = b.timing.at("total_s").get<double>();
+  b.cellUpdatesPerStep = b.grid.contains("cell_updates_per_finest_step")
+                             ? b.grid["cell_updates_per_finest_step"].get<double>()
+                             : b.grid["cell_count"].get<double>();
+  b.collision = c.collision;
+  b.precision = c.precision;
+  b.threads = Kokkos::DefaultExecutionSpace::concurrency();
+  LatticeBenchOptions lo;
+  lo.n = o.bulkN;
+  lo.steps = o.bulkSteps;
+  lo.precision = precisionFromName(c.precision);
+  lo.collision = kernels::collisionFromName(c.collision);
+  b.bulkMlups = latticeBench(lo).mlups;
+  b.shareOfBulk = b.bulkMlups > 0 ? b.mlups / b.bulkMlups : 0;
+  return b;
+}
+
+nlohmann::json CaseBenchResult::json() const {
+  return {{"mlups", mlups},           {"bulk_mlups", bulkMlups}, {"share_of_bulk", shareOfBulk},
+          {"steps", steps},           {"loop_wall_s", loopWall_s}, {"cell_updates_per_step", cellUpdatesPerStep},
+          {"threads", threads},       {"collision", collision},  {"precision", precision},
+          {"grid", grid},             {"timing", timing}};
+}
+
+std::string CaseBenchResult::text() const {
+  std::string out = fmt::format("  {} steps, {:.3g} M cell updates per step, {:.2f} s: {:.2f} MLUPS\n", steps,
+                                cellUpdatesPerStep / 1e6, loopWall_s, mlups);
+  out += fmt::format("  bulk kernel ({} / {}, same threads): {:.2f} MLUPS; share of bulk {:.3f}\n", collision,
+                     precision, bulkMlups, shareOfBulk);
+  const double total = timing.at("total_s").get<double>();
+  out += "  timing:";
+  for (int p = 0; p <= kernels::kPhaseCount; ++p) {
+    const std::string k = p < kernels::kPhaseCount ? kernels::phaseKey(kernels::Phase(p)) : "other";
+    const double s = timing.at(k).get<double>();
+    out += fmt::format(" {} {:.1f} %{}", k, total > 0 ? 100 * s / total : 0.0, p < kernels::kPhaseCount ? "," : "\n");
+  }
+  return out;
+}
+
+}  // namespace wingbeat::bench

@@ -1,0 +1,38 @@
+// Implements: `wingbeat bench --case CASE.toml --steps N`: the coupled run of a flapping case
+// (src/run/FlappingRun.hpp) for N coupling steps (= finest-level steps on nested grids), its
+// MLUPS (cell updates of all levels per wall second of the step loop), the wall time per
+// phase (kernels/lattice/PhaseTimer.hpp), and, in the same process at the same collision, precision
+// and thread count, the bulk kernel's MLUPS (src/bench/LatticeBench.hpp) with the coupled
+// run's share of it. `set` holds case overrides "key=value" (src/cli/TomlOverride.hpp), e.g.
+// lbm.cells_per_chord=8. Units: MLUPS = 1e6 cell updates per second; seconds.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace wingbeat::bench {
+
+struct CaseBenchOptions {
+  std::string casePath;
+  std::vector<std::string> set;  ///< "key=value" overrides of the case
+  long steps = 200;
+  int bulkN = 128;               ///< cells per side of the periodic bulk box
+  int bulkSteps = 10;
+};
+
+struct CaseBenchResult {
+  double mlups = 0, bulkMlups = 0, shareOfBulk = 0, loopWall_s = 0;
+  double cellUpdatesPerStep = 0;
+  long steps = 0;
+  int threads = 0;
+  std::string collision, precision;
+  nlohmann::json grid, timing;
+  nlohmann::json json() const;
+  /// The breakdown line(s) bench prints.
+  std::string text() const;
+};
+
+/// Throws CaseError / std::invalid_argument for a case or override that cannot run.
+CaseBenchResult caseBench(const CaseBenchOptions& o);
+
+}  // namespace wingbeat::bench

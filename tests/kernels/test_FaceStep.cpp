@@ -1,0 +1,116 @@
+// Tests: kernels/boundary/FaceStep.hpp — the split face step (SIMD face rows, scalar x-face
+// cells, bulk over the other rows) gives the values of the reference order (bulk over every
+// row, then the scalar WallStreamCollide over every face cell) for a random state, all face
+// kinds (moving wall, moving inlet, outflow, periodic) and the absorbing layer fused in, with
+// rows shorter and longer than a SIMD pack; and the fused sponge's sigma equals the listed one
+// (kernels/boundary/Sponge.hpp) on every cell.
+#include <gtest/gtest.h>
+#include <Kokkos_Core.hpp>
+#include <random>
+#include "kernels/boundary/FaceStep.hpp"
+#include "kernels/collision/Cumulant.hpp"
+
+using namespace wingbeat::kernels;
+
+namespace {
+
+template <class T>
+double splitMinusReference(const Box& b, const FaceSet& faces, bool sponge) {
+  using Exec = Kokkos::DefaultExecutionSpace;
+  using Mem = Exec::memory_space;
+  PdfField<T, Mem> a("a", b), ref("ref", b), out("out", b);
+  auto h = Kokkos::create_mirror_view(a.storage);
+  std::mt19937 g(3);
+  std::uniform_real_distribution<double> u(-0.02, 0.02);
+  for (std::size_t i = 0; i < h.extent(0); ++i) h(i) = T(u(g));
+  Kokkos::deep_copy(a.storage, h);
+  CollisionParams<T> p;
+  p.omega = T(1.0 / 0.57);
+  refinement::SpongeSpec ss;
+  ss.cells = sponge ? 3 : 0;
+  ss.strength = 0.2;
+  ss.velocity[0] = 0.01;
+  const auto sp = refinement::makeSpongeProfile<T, Mem>(b, faces, ss);
+  using Op = Cumulant;
+  // reference order
+  streamCollide<T, Op>(Exec{}, a, ref, p, sp);
+  const auto cells = wallCells(b, faces);
+  Kokkos::View<int*, Mem> cv("cells", cells.size());
+  auto hc = Kokkos::create_mirror_view(cv);
+  for (std::size_t i = 0; i < cells.size(); ++i) hc(i) = cells[i];
+  Kokkos::deep_copy(cv, hc);
+  WallStreamCollide<T, Op, Mem> k{a.f, ref.f, cv, b, {}, {}, p};
+  for (int f = 0; f < 6; ++f) {
+    k.wall[f] = int(faces.kind[f]);
+    for (int d = 0; d < 3; ++d) k.uw[f][d] = T(faces.velocity[f][d]);
+  }
+  k.sponge = sp;
+  Kokkos::parallel_for("test::walls", Kokkos::RangePolicy<Exec>(0, cells.size()), k);
+  // split
+  FaceStep<T, Exec> fs(b, faces, FaceProfiles<T, Mem>{});
+  EXPECT_EQ(fs.cellCount(), std::int64_t(cells.size()));
+  streamCollide<T, Op>(Exec{}, a, out, p, sp, fs.interiorRows());
+  fs.template run<Op>(Exec{}, a, out, p, sp);
+  Kokkos::fence();
+  auto r = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, ref.storage);
+  auto o = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, out.storage);
+  double worst = 0;
+  for (int n = 0; n < 27; ++n)
+    for (int c = 0; c < b.cells(); ++c) {
+      const std::size_t i = PdfField<T, Mem>::guard + n * a.stride + c;
+      worst = std::max(worst, std::abs(double(r(i)) - double(o(i))));
+    }
+  return worst;
+}
+
+FaceSet mixedFaces(bool periodicX) {
+  FaceSet f;
+  f.kind[0] = periodicX ? FaceKind::Periodic : FaceKind::Wall;
+  f.kind[1] = periodicX ? FaceKind::Periodic : FaceKind::VelocityInlet;
+  f.kind[2] = FaceKind::Wall;
+  f.kind[3] = FaceKind::VelocityInlet;
+  f.kind[4] = FaceKind::Outflow;
+  f.kind[5] = FaceKind::Wall;
+  f.velocity[2][0] = 0.03;
+  f.velocity[3][1] = -0.02;
+  f.velocity[5][2] = 0.01;
+  if (!periodicX) f.velocity[1][0] = 0.02;
+  return f;
+}
+
+}  // namespace
+
+TEST(FaceStep, SplitEqualsScalarReferenceDouble) {
+  for (bool px : {false, true})
+    for (bool sponge : {false, true}) {
+      EXPECT_LT(splitMinusReference<double>(Box{19, 7, 6}, mixedFaces(px), sponge), 1e-15) << px << sponge;
+      EXPECT_LT(splitMinusReference<double>(Box{5, 6, 7}, mixedFaces(px), sponge), 1e-15) << px << sponge;
+    }
+}
+
+TEST(FaceStep, SplitEqualsScalarReferenceFloat) {
+  for (bool px : {false, true}) {
+    EXPECT_LT(splitMinusReference<float>(Box{37, 6, 5}, mixedFaces(px), true), 1e-7) << px;
+    EXPECT_LT(splitMinusReference<float>(Box{16, 5, 6}, mixedFaces(px), true), 1e-7) << px;
+  }
+}
+
+TEST(FaceStep, FusedSpongeSigmaEqualsListedSigma) {
+  const Box b{12, 9, 10};
+  FaceSet faces = mixedFaces(true);
+  refinement::SpongeSpec s;
+  s.cells = 4;
+  s.strength = 0.3;
+  std::vector<int> cells;
+  std::vector<double> sigma;
+  refinement::spongeCells(b, faces, s, cells, sigma);
+  const auto p = refinement::makeSpongeProfile<float, Kokkos::HostSpace>(b, faces, s);
+  std::vector<float> want(b.cells(), 0.0f);
+  for (std::size_t i = 0; i < cells.size(); ++i) want[cells[i]] = float(sigma[i]);
+  int bad = 0;
+  for (int z = 0; z < b.nz; ++z)
+    for (int y = 0; y < b.ny; ++y)
+      for (int x = 0; x < b.nx; ++x) bad += p.sigma(x, y, z) != want[b.index(x, y, z)];
+  EXPECT_EQ(bad, 0);
+  EXPECT_TRUE(p.on);
+}
