@@ -83,10 +83,11 @@ def phases_plot(rows, out):
     labels = [f"{r['scan']}\nT={r['threads']}" + (f"\nc/dx={r['size']}" if r["size"] else "") for r in case]
     fig, ax = plt.subplots(figsize=(max(6, 0.8 * len(case) + 2), 4.5))
     bottom = [0.0] * len(case)
-    for p in PHASES:
+    colours = plt.get_cmap("tab20").colors
+    for i, p in enumerate(PHASES):
         tot = [sum(r[q + "_s"] for q in PHASES) or 1.0 for r in case]
         v = [100 * r[p + "_s"] / t for r, t in zip(case, tot)]
-        ax.bar(range(len(case)), v, bottom=bottom, label=p)
+        ax.bar(range(len(case)), v, bottom=bottom, label=p, color=colours[i % len(colours)])
         bottom = [x + y for x, y in zip(bottom, v)]
     ax.set_xticks(range(len(case)))
     ax.set_xticklabels(labels, fontsize=7)

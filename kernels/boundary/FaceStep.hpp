@@ -5,10 +5,10 @@
 //    each population by the face rule of its source (bounce-back from the cell's own opposite
 //    population, inlet equilibrium, or zero-gradient copy) or from the neighbour row; the two
 //    row-end cells, whose sources may also leave through an x face or wrap, take the scalar
-//    rule for the populations coming from x;
-//  - the x-face cells of the other rows go through the scalar WallStreamCollide;
-//  - the bulk kernel runs over the other rows only (interiorRows()).
-// Per cell the same arithmetic as WallStreamCollide, so the same values. Faces with a velocity
+//    rule for the populations coming from x (run());
+//  - the other rows (bulk()): the bulk kernel where both x faces are periodic, else the same
+//    row kernel (its y/z sources are all plain neighbours, its row ends take the x face rule).
+// Per cell the same arithmetic as the bulk kernel and WallStreamCollide, so the same values. Faces with a velocity
 // profile, and device back-ends, keep the scalar kernel over every face cell.
 // Units: lattice. Test: tests/kernels/test_WallBoundary.cpp (through UniformLattice)
 #pragma once
@@ -101,8 +101,8 @@ struct WallRowStreamCollide {
 };
 #endif
 
-/// The face cells of a block, split for the step (header): full list (scalar path), face rows,
-/// x-face cells outside them, and the rows the bulk kernel runs over.
+/// The bulk and face parts of a block's step (header): face rows and the other rows (split),
+/// or the bulk kernel and the scalar rule over every face cell.
 template <class T, class ExecSpace>
 class FaceStep {
  public:
@@ -126,30 +126,54 @@ class FaceStep {
     }
     bool w[6];
     for (int k = 0; k < 6; ++k) w[k] = faces.kind[k] != FaceKind::Periodic;
-    std::vector<int> faceRows, interior, xCells;
+    xFaces_ = w[0] || w[1];
+    std::vector<int> faceRows, interior;
     for (int z = 0; z < b.nz; ++z)
       for (int y = 0; y < b.ny; ++y) {
         const bool onFace = (w[2] && y == 0) || (w[3] && y == b.ny - 1) || (w[4] && z == 0) || (w[5] && z == b.nz - 1);
         (onFace ? faceRows : interior).push_back(y + b.ny * z);
-        if (onFace) continue;
-        if (w[0]) xCells.push_back(b.index(0, y, z));
-        if (w[1] && (b.nx > 1 || !w[0])) xCells.push_back(b.index(b.nx - 1, y, z));
       }
     rows_ = toDevice("wingbeat::wallRows", faceRows);
     interior_ = toDevice("wingbeat::interiorRows", interior);
-    cells_ = toDevice("wingbeat::wallCellsX", xCells);
   }
 
   std::int64_t cellCount() const { return count_; }
   bool empty() const { return count_ == 0; }
-  /// Rows (y + ny z) the bulk kernel must cover; empty view: all rows.
-  Kokkos::View<const int*, mem_space> interiorRows() const { return split_ ? interior_ : IndexView{}; }
+  /// The rows off the y/z faces of the step src -> dst (every row when not split).
+  template <class Op>
+  void bulk(const ExecSpace& space, const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
+            const CollisionParams<T>& p, const refinement::SpongeProfile<T, mem_space>& sponge) const {
+    if (!split_) {
+      streamCollide<T, Op>(space, src, dst, p, sponge);
+      return;
+    }
+    if (interior_.extent(0) == 0) return;
+    if (!xFaces_) {
+      streamCollide<T, Op>(space, src, dst, p, sponge, interior_);
+      return;
+    }
+    launchRows<Op>(space, src, dst, p, sponge, interior_);
+  }
 
-  /// The face part of the step src -> dst (after the bulk kernel over interiorRows()).
+  /// The face part of the step src -> dst (after bulk()).
   template <class Op>
   void run(const ExecSpace& space, const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
            const CollisionParams<T>& p, const refinement::SpongeProfile<T, mem_space>& sponge) const {
     if (count_ == 0) return;
+    if (split_) {
+      launchRows<Op>(space, src, dst, p, sponge, rows_);
+      return;
+    }
+    WallStreamCollide<T, Op, mem_space> k = scalarRule<Op>(src, dst, p, sponge);
+    Kokkos::parallel_for(std::string("wingbeat::WallStreamCollide<") + Op::name + ">",
+                         Kokkos::RangePolicy<ExecSpace>(space, 0, cells_.extent(0)), k);
+  }
+
+ private:
+  template <class Op>
+  WallStreamCollide<T, Op, mem_space> scalarRule(const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
+                                                 const CollisionParams<T>& p,
+                                                 const refinement::SpongeProfile<T, mem_space>& sponge) const {
     WallStreamCollide<T, Op, mem_space> k{src.f, dst.f, cells_, box_, {}, {}, p};
     for (int face = 0; face < 6; ++face) {
       k.wall[face] = int(faces_.kind[face]);
@@ -157,21 +181,23 @@ class FaceStep {
     }
     k.profiles = profiles_;
     k.sponge = sponge;
-    const std::string name = std::string("<") + Op::name + ">";
-    if (cells_.extent(0) > 0)
-      Kokkos::parallel_for("wingbeat::WallStreamCollide" + name, Kokkos::RangePolicy<ExecSpace>(space, 0, cells_.extent(0)), k);
+    return k;
+  }
+
+  template <class Op>
+  void launchRows(const ExecSpace& space, const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
+                  const CollisionParams<T>& p, const refinement::SpongeProfile<T, mem_space>& sponge,
+                  const IndexView& rows) const {
 #if defined(WINGBEAT_HAVE_HOST_PACKS)
     if constexpr (std::is_same_v<mem_space, Kokkos::HostSpace>) {
-      if (split_ && rows_.extent(0) > 0) {
-        WallRowStreamCollide<T, Op> r{k, src.data(), dst.data(), src.stride, rows_};
-        Kokkos::parallel_for("wingbeat::WallRowStreamCollide" + name,
-                             Kokkos::RangePolicy<ExecSpace>(space, 0, rows_.extent(0)), r);
-      }
+      if (rows.extent(0) == 0) return;
+      WallRowStreamCollide<T, Op> r{scalarRule<Op>(src, dst, p, sponge), src.data(), dst.data(), src.stride, rows};
+      Kokkos::parallel_for(std::string("wingbeat::WallRowStreamCollide<") + Op::name + ">",
+                           Kokkos::RangePolicy<ExecSpace>(space, 0, rows.extent(0)), r);
     }
 #endif
   }
 
- private:
   static IndexView toDevice(const std::string& label, const std::vector<int>& host) {
     IndexView v(label, host.size());
     auto h = Kokkos::create_mirror_view(v);
@@ -184,6 +210,7 @@ class FaceStep {
   FaceSet faces_;
   FaceProfiles<T, mem_space> profiles_;
   bool split_ = false;
+  bool xFaces_ = false;  ///< an x face is not periodic: the row ends take the face rule
   std::int64_t count_ = 0;
   IndexView cells_, rows_, interior_;
 };

@@ -384,7 +384,7 @@ class GridHierarchy {
       {
         kernels::PhaseScope timed(kernels::Phase::Bulk);
         if (l == 0)
-          streamCollide<T, Op>(space_, v.a, v.b, v.params, sponge_, faceStep_.interiorRows());
+          faceStep_.template bulk<Op>(space_, v.a, v.b, v.params, sponge_);
         else
           streamCollide<T, Op>(space_, v.a, v.b, v.params);
       }

@@ -47,7 +47,7 @@ class UniformLattice {
       using Op = decltype(op);
       {
         kernels::PhaseScope timed(kernels::Phase::Bulk);
-        streamCollide<T, Op>(space_, a_, b_, p, sponge_, faceStep_.interiorRows());
+        faceStep_.template bulk<Op>(space_, a_, b_, p, sponge_);
       }
       if (!faceStep_.empty()) {
         kernels::PhaseScope timed(kernels::Phase::Faces);

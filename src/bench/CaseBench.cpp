@@ -39,6 +39,8 @@ FlappingCase readCase(const CaseBenchOptions& o) {
 CaseBenchResult caseBench(const CaseBenchOptions& o) {
   FlappingCase c = readCase(o);
   c.plots = false;
+  c.vtkPhases.clear();  // the solver is timed, not the flow-field output
+  c.vtkEveryPeriods = 0;
   const fs::path dir = fs::temp_directory_path() / fmt::format("wingbeat_bench_{}", ::getpid());
   RunOptions ro;
   ro.outDir = dir.string();

@@ -4,7 +4,7 @@
 // phase (kernels/lattice/PhaseTimer.hpp), and, in the same process at the same collision, precision
 // and thread count, the bulk kernel's MLUPS (src/bench/LatticeBench.hpp) with the coupled
 // run's share of it. `set` holds case overrides "key=value" (src/cli/TomlOverride.hpp), e.g.
-// lbm.cells_per_chord=8. Units: MLUPS = 1e6 cell updates per second; seconds.
+// lbm.cells_per_chord=8. Flow-field (VTK) output and plots are switched off. Units: MLUPS = 1e6 cell updates per second; seconds.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>

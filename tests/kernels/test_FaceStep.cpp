@@ -1,5 +1,5 @@
-// Tests: kernels/boundary/FaceStep.hpp — the split face step (SIMD face rows, scalar x-face
-// cells, bulk over the other rows) gives the values of the reference order (bulk over every
+// Tests: kernels/boundary/FaceStep.hpp — the split step (SIMD face rows, the other rows by the
+// bulk kernel or, with x faces, the row kernel with the x face rule at the row ends) gives the values of the reference order (bulk over every
 // row, then the scalar WallStreamCollide over every face cell) for a random state, all face
 // kinds (moving wall, moving inlet, outflow, periodic) and the absorbing layer fused in, with
 // rows shorter and longer than a SIMD pack; and the fused sponge's sigma equals the listed one
@@ -49,7 +49,7 @@ double splitMinusReference(const Box& b, const FaceSet& faces, bool sponge) {
   // split
   FaceStep<T, Exec> fs(b, faces, FaceProfiles<T, Mem>{});
   EXPECT_EQ(fs.cellCount(), std::int64_t(cells.size()));
-  streamCollide<T, Op>(Exec{}, a, out, p, sp, fs.interiorRows());
+  fs.template bulk<Op>(Exec{}, a, out, p, sp);
   fs.template run<Op>(Exec{}, a, out, p, sp);
   Kokkos::fence();
   auto r = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, ref.storage);
