@@ -1,6 +1,6 @@
 // Tests: a coupled run does not depend on the host thread count beyond round-off. The
 // passive-pitching benchmark wing (cases/quickstart.toml's physics) on a small uniform grid
-// (c̄ = 4 cells, 1 c̄ margin) is run for one period by the `wingbeat` executable with 1 and with
+// (c̄ = 4 cells, 0.8 c̄ margin, lattice tip speed 0.15) is run for one period by the `wingbeat` executable with 1 and with
 // 2 threads; theta, the lift and the pitch moment My (body frame) of every recorded step must agree
 // to 1e-5 of the series' largest magnitude. Every cell update is independent of the thread
 // partition; what may differ is the order of the double-precision load reduction (about 1e-16
@@ -48,9 +48,9 @@ k_h = 2.352e-6
 scheme = "heun-frozen"
 [lbm]
 cells_per_chord = 4
-max_lattice_speed = 0.1
-margin_chords = 1.0
-sponge_chords = 0.5
+max_lattice_speed = 0.15
+margin_chords = 0.8
+sponge_chords = 0.4
 collision = "cumulant"
 precision = "float"
 [output]
