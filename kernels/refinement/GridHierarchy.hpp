@@ -13,7 +13,7 @@
 // ring. Hooks: after every finest-level step and after every coarse (level-0) step, host
 // std::function; stepFinest's callback before a finest step (bodies).
 // Memory per level: 2 x 27 sizeof(T) per block cell + 4 B per listed ghost/ring/wall cell
-// (+ 4 + sizeof(T) per sponge cell). Work per coarse step: 2^l block-cell updates of level l,
+// (+ sizeof(T) per level-0 coordinate for the sponge profile). Work per coarse step: 2^l block-cell updates of level l,
 // plus (Rohde) the re-collided ring cells and the wall cells. Units: lattice (each level in its own units;
 // positions for initialisation in level-0 cell units, level-0 cell i centred at i).
 // Test: tests/kernels/test_RefinementKernels.cpp, tests/validation/test_RefinementTaylorGreen.cpp

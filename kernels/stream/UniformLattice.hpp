@@ -1,7 +1,8 @@
 // Implements: one uniform block of the D3Q27 lattice advanced by the A-B pull scheme:
-// bulk stream-collide (periodic wrap everywhere), then re-computation of the cells at wall
-// faces, then swap of the two copies. Memory: 2 x 27 sizeof(T) bytes per cell plus 4 bytes
-// per wall cell. Units: lattice. Test: tests/kernels/test_StreamCollide.cpp
+// bulk stream-collide (periodic wrap everywhere) and the face cells (kernels/boundary/FaceStep.hpp:
+// SIMD face rows, the other rows by the bulk kernel), an optional absorbing layer fused into
+// the collision, then swap of the two copies. Memory: 2 x 27 sizeof(T) bytes per cell plus
+// 4 bytes per row (or per face cell where a face has a velocity profile). Units: lattice. Test: tests/kernels/test_StreamCollide.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <functional>

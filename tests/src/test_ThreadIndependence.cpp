@@ -1,8 +1,8 @@
 // Tests: a coupled run does not depend on the host thread count beyond round-off. The
 // passive-pitching benchmark wing (cases/quickstart.toml's physics) on a small uniform grid
-// (c̄ = 4 cells, 0.8 c̄ margin, lattice tip speed 0.15) is run for one period by the `wingbeat` executable with 1 and with
-// 2 threads; theta, the lift and the pitch moment My (body frame) of every recorded step must agree
-// to 1e-5 of the series' largest magnitude. Every cell update is independent of the thread
+// (c̄ = 4 cells, 0.8 c̄ margin, lattice tip speed 0.15) is run for one period by the
+// `wingbeat` executable with 1 and with 2 threads; theta, the lift and the pitch moment My of
+// every recorded step must agree to 1e-5 of the series' largest magnitude. Every cell update is independent of the thread
 // partition; what may differ is the order of the double-precision load reduction (about 1e-16
 // relative), which the float lattice and the pose then carry on at about float round-off.
 #include <gtest/gtest.h>
