@@ -35,7 +35,7 @@ struct WallStreamCollide {
   T uw[6][3];          // face velocities
   CollisionParams<T> params;
   FaceProfiles<T, MemSpace> profiles = {};  // per-cell inlet velocities (empty: uw of the face)
-  refinement::SpongeProfile<T, MemSpace> sponge = {};  // absorbing layer after the collision
+  SpongeProfile<T, MemSpace> sponge = {};  // absorbing layer after the collision
 
   /// Velocity of face `face` at cell (x, y, z): its profile value, else the face's uniform uw.
   KOKKOS_INLINE_FUNCTION void faceVelocity(int face, int x, int y, int z, T u[3]) const {

@@ -142,7 +142,7 @@ class FaceStep {
   /// The rows off the y/z faces of the step src -> dst (every row when not split).
   template <class Op>
   void bulk(const ExecSpace& space, const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
-            const CollisionParams<T>& p, const refinement::SpongeProfile<T, mem_space>& sponge) const {
+            const CollisionParams<T>& p, const SpongeProfile<T, mem_space>& sponge) const {
     if (!split_) {
       streamCollide<T, Op>(space, src, dst, p, sponge);
       return;
@@ -158,7 +158,7 @@ class FaceStep {
   /// The face part of the step src -> dst (after bulk()).
   template <class Op>
   void run(const ExecSpace& space, const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
-           const CollisionParams<T>& p, const refinement::SpongeProfile<T, mem_space>& sponge) const {
+           const CollisionParams<T>& p, const SpongeProfile<T, mem_space>& sponge) const {
     if (count_ == 0) return;
     if (split_) {
       launchRows<Op>(space, src, dst, p, sponge, rows_);
@@ -173,7 +173,7 @@ class FaceStep {
   template <class Op>
   WallStreamCollide<T, Op, mem_space> scalarRule(const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
                                                  const CollisionParams<T>& p,
-                                                 const refinement::SpongeProfile<T, mem_space>& sponge) const {
+                                                 const SpongeProfile<T, mem_space>& sponge) const {
     WallStreamCollide<T, Op, mem_space> k{src.f, dst.f, cells_, box_, {}, {}, p};
     for (int face = 0; face < 6; ++face) {
       k.wall[face] = int(faces_.kind[face]);
@@ -186,7 +186,7 @@ class FaceStep {
 
   template <class Op>
   void launchRows(const ExecSpace& space, const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
-                  const CollisionParams<T>& p, const refinement::SpongeProfile<T, mem_space>& sponge,
+                  const CollisionParams<T>& p, const SpongeProfile<T, mem_space>& sponge,
                   const IndexView& rows) const {
 #if defined(WINGBEAT_HAVE_HOST_PACKS)
     if constexpr (std::is_same_v<mem_space, Kokkos::HostSpace>) {

@@ -18,7 +18,7 @@
 #include "kernels/lattice/PdfField.hpp"
 #include "kernels/lattice/Unroll.hpp"
 
-namespace wingbeat::kernels::refinement {
+namespace wingbeat::kernels {
 
 struct SpongeSpec {
   int cells = 0;            ///< N: thickness in cells of the outermost level (0: no sponge)
@@ -111,4 +111,4 @@ SpongeProfile<T, MemSpace> makeSpongeProfile(const Box& b, const FaceSet& faces,
   return p;
 }
 
-}  // namespace wingbeat::kernels::refinement
+}  // namespace wingbeat::kernels

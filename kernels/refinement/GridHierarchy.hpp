@@ -135,7 +135,7 @@ class GridHierarchy {
       }
     }
     levels_[0].walls = toDevice("wingbeat::refinement::wallCells", wallCells(levels_[0].block, spec.faces));
-    faceStep_ = FaceStep<T, ExecSpace>(levels_[0].block, spec.faces, FaceProfiles<T, mem_space>{});
+    faceStep_ = FaceStep<T, ExecSpace>(levels_[0].block, spec.faces, FaceProfiles<T, mem_space>::make(levels_[0].block, spec.faces));
     sponge_ = makeSpongeProfile<T, mem_space>(levels_[0].block, spec.faces, spec.sponge);
     if (rohde())
       buildRohdeSchedule(0, 1);

@@ -32,7 +32,7 @@ struct StreamCollideCell {
   view_type src, dst;
   Box box;
   CollisionParams<T> params;
-  refinement::SpongeProfile<T, MemSpace> sponge = {};
+  SpongeProfile<T, MemSpace> sponge = {};
 
   KOKKOS_INLINE_FUNCTION void operator()(int x, int y, int z) const {
     T f[27];
@@ -57,7 +57,7 @@ struct StreamCollideCell {
 #if defined(WINGBEAT_HAVE_HOST_PACKS)
 /// The absorbing layer on the W cells x0.. of row (y, z) (packs f), lanes with sigma 0 unchanged.
 template <class T, class P>
-inline void spongeRelaxPack(const refinement::SpongeProfile<T, Kokkos::HostSpace>& sp, P* f, int x0, int y, int z) {
+inline void spongeRelaxPack(const SpongeProfile<T, Kokkos::HostSpace>& sp, P* f, int x0, int y, int z) {
   if (!sp.on) return;
   constexpr int W = Pack<T>::width;
   const T* sx = sp.axis[0].data();
@@ -81,7 +81,7 @@ struct StreamCollideRow {
   std::size_t stride;  // distance between direction planes (elements)
   Box box;
   CollisionParams<T> params;
-  refinement::SpongeProfile<T, Kokkos::HostSpace> sponge = {};
+  SpongeProfile<T, Kokkos::HostSpace> sponge = {};
   const int* rows = nullptr;  ///< rows (y + ny z) to update, one per work item; null: work item = row
 
   void operator()(int item) const {
@@ -143,7 +143,7 @@ template <class T, class Op, class ExecSpace = Kokkos::DefaultExecutionSpace>
   requires CollisionOperator<Op>
 void streamCollide(const ExecSpace& space, const PdfField<T, typename ExecSpace::memory_space>& src,
                    PdfField<T, typename ExecSpace::memory_space>& dst, const CollisionParams<T>& params,
-                   const refinement::SpongeProfile<T, typename ExecSpace::memory_space>& sponge = {},
+                   const SpongeProfile<T, typename ExecSpace::memory_space>& sponge = {},
                    const Kokkos::View<const int*, typename ExecSpace::memory_space>& rows = {}) {
   const Box b = src.box;
   const std::string label = std::string("wingbeat::StreamCollide<") + Op::name + ">";

@@ -59,7 +59,7 @@ class UniformLattice {
   }
 
   /// Absorbing layer applied in every step after the collision (kernels/boundary/Sponge.hpp).
-  void setSponge(const refinement::SpongeProfile<T, mem_space>& s) { sponge_ = s; }
+  void setSponge(const SpongeProfile<T, mem_space>& s) { sponge_ = s; }
 
   void fence() const { space_.fence(); }
   const ExecSpace& space() const { return space_; }
@@ -73,7 +73,7 @@ class UniformLattice {
   field_type a_, b_;
   FaceProfiles<T, mem_space> profiles_;  ///< per-cell inlet velocities (kernels/boundary/InletProfile.hpp)
   FaceStep<T, ExecSpace> faceStep_;     ///< the face cells (kernels/boundary/FaceStep.hpp)
-  refinement::SpongeProfile<T, mem_space> sponge_;
+  SpongeProfile<T, mem_space> sponge_;
 };
 
 }  // namespace wingbeat::kernels

@@ -37,12 +37,12 @@ class UniformBodyFlow {
   const Kokkos::View<std::uint8_t*, Mem>& solidMask() const { return coupling_.solidMask(); }
   kernels::CollisionParams<T>& params() { return params_; }
   /// Absorbing layer along the non-periodic faces, applied after every step (cells = 0: none).
-  void setSponge(const kernels::refinement::SpongeSpec& spec) {
+  void setSponge(const kernels::SpongeSpec& spec) {
     std::vector<int> cells;
     std::vector<double> sigma;
-    kernels::refinement::spongeCells(frame_.box, lat_.faces(), spec, cells, sigma);
+    kernels::spongeCells(frame_.box, lat_.faces(), spec, cells, sigma);
     spongeCellCount_ = cells.size();
-    lat_.setSponge(kernels::refinement::makeSpongeProfile<T, Mem>(frame_.box, lat_.faces(), spec));
+    lat_.setSponge(kernels::makeSpongeProfile<T, Mem>(frame_.box, lat_.faces(), spec));
   }
   std::size_t spongeCellCount() const { return spongeCellCount_; }
 

@@ -87,7 +87,7 @@ HoverResult hover(int chordCells, int spanCells, double uMaxLu, double phiDeg, i
   for (int fc = 0; fc < 4; ++fc) faces.kind[fc] = kernels::FaceKind::Outflow;
   UniformBodyFlow<T, Exec> flow(frame, faces, coll, tau, rho, {wing});
   flow.initialiseUniform(Eigen::Vector3d::Zero());
-  kernels::refinement::SpongeSpec sponge;
+  kernels::SpongeSpec sponge;
   sponge.cells = 2 * chordCells;
   sponge.strength = 0.1;
   flow.setSponge(sponge);

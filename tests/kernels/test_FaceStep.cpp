@@ -26,11 +26,11 @@ double splitMinusReference(const Box& b, const FaceSet& faces, bool sponge) {
   Kokkos::deep_copy(a.storage, h);
   CollisionParams<T> p;
   p.omega = T(1.0 / 0.57);
-  refinement::SpongeSpec ss;
+  SpongeSpec ss;
   ss.cells = sponge ? 3 : 0;
   ss.strength = 0.2;
   ss.velocity[0] = 0.01;
-  const auto sp = refinement::makeSpongeProfile<T, Mem>(b, faces, ss);
+  const auto sp = makeSpongeProfile<T, Mem>(b, faces, ss);
   using Op = Cumulant;
   // reference order
   streamCollide<T, Op>(Exec{}, a, ref, p, sp);
@@ -98,13 +98,13 @@ TEST(FaceStep, SplitEqualsScalarReferenceFloat) {
 TEST(FaceStep, FusedSpongeSigmaEqualsListedSigma) {
   const Box b{12, 9, 10};
   FaceSet faces = mixedFaces(true);
-  refinement::SpongeSpec s;
+  SpongeSpec s;
   s.cells = 4;
   s.strength = 0.3;
   std::vector<int> cells;
   std::vector<double> sigma;
-  refinement::spongeCells(b, faces, s, cells, sigma);
-  const auto p = refinement::makeSpongeProfile<float, Kokkos::HostSpace>(b, faces, s);
+  spongeCells(b, faces, s, cells, sigma);
+  const auto p = makeSpongeProfile<float, Kokkos::HostSpace>(b, faces, s);
   std::vector<float> want(b.cells(), 0.0f);
   for (std::size_t i = 0; i < cells.size(); ++i) want[cells[i]] = float(sigma[i]);
   int bad = 0;

@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <set>
+#include "kernels/refinement/GridHierarchy.hpp"
 #include "kernels/stream/UniformLattice.hpp"
 
 using namespace wingbeat::kernels;
@@ -130,6 +131,50 @@ void parabolicInletGivesPoiseuille() {
   }
 }
 
+/// Level 0 of a nested grid runs its faces through the same face stage as the uniform grid,
+/// so an inlet profile there must act: the face's own velocity is zero and only the profile
+/// carries the inflow. Reference: the same hierarchy with the uniform face velocity, bit for bit.
+template <class T>
+void nestedLevelZeroHonoursProfile() {
+  using wingbeat::kernels::refinement::GridHierarchy;
+  using wingbeat::kernels::refinement::HierarchySpec;
+  using wingbeat::kernels::refinement::LevelBox;
+  const double u = 0.04;
+  HierarchySpec spec;
+  spec.tau0 = 0.7;
+  LevelBox l0, l1;
+  l0.n[0] = 12; l0.n[1] = 8; l0.n[2] = 8;
+  l1.origin[0] = 4; l1.origin[1] = 2; l1.origin[2] = 2;
+  l1.n[0] = 8; l1.n[1] = 8; l1.n[2] = 8;
+  spec.levels = {l0, l1};
+  spec.faces = channelFaces(u);
+  HierarchySpec profiled = spec;
+  profiled.faces.velocity[0][0] = 0.0;
+  setFaceProfile(profiled.faces, Box{l0.n[0], l0.n[1], l0.n[2]}, 0, FaceKind::VelocityInlet,
+                 [&](int, int) { return std::array<double, 3>{u, 0.0, 0.0}; });
+  GridHierarchy<T, Exec> a(spec), p(profiled);
+  const auto rest = [](const double*, double& rho, double v[3], double grad[9]) {
+    rho = 1.0;
+    for (int d = 0; d < 3; ++d) v[d] = 0;
+    for (int d = 0; d < 9; ++d) grad[d] = 0;
+  };
+  a.initialise(rest);
+  p.initialise(rest);
+  for (int s = 0; s < 20; ++s) {
+    a.step();
+    p.step();
+  }
+  Kokkos::fence();
+  for (int l = 0; l < 2; ++l) {
+    auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, a.state(l).storage);
+    auto hp = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, p.state(l).storage);
+    int differ = 0;
+    for (std::size_t i = 0; i < ha.extent(0); ++i)
+      if (ha(i) != hp(i)) ++differ;
+    EXPECT_EQ(differ, 0) << "level " << l;
+  }
+}
+
 void badProfilesAreRejected() {
   const Box b{4, 3, 2};
   FaceSet f = channelFaces(0.01);
@@ -150,4 +195,5 @@ TEST(InletProfile, ConstantProfileIsUniformInletDouble) { constantProfileIsUnifo
 TEST(InletProfile, ConstantProfileIsUniformInletFloat) { constantProfileIsUniformFace<float>(FaceKind::VelocityInlet); }
 TEST(InletProfile, ConstantProfileIsUniformMovingWall) { constantProfileIsUniformFace<double>(FaceKind::Wall); }
 TEST(InletProfile, BounceBackParabolicInletGivesPoiseuille) { parabolicInletGivesPoiseuille<double>(); }
+TEST(InletProfile, NestedLevelZeroHonoursProfile) { nestedLevelZeroHonoursProfile<double>(); }
 TEST(InletProfile, BadProfilesAreRejected) { badProfilesAreRejected(); }

@@ -9,6 +9,7 @@
 #include "src/flow/PhaseTiming.hpp"
 
 using namespace wingbeat::kernels;
+using namespace wingbeat::flow;
 
 namespace {
 void sleepMs(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }

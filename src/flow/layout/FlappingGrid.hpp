@@ -35,7 +35,7 @@ struct FlappingGrid {
   kernels::FaceSet faces;
   Eigen::Vector3d rotationPoint_m;
   UnitConverter units;
-  kernels::refinement::SpongeSpec sponge;
+  kernels::SpongeSpec sponge;
 };
 
 /// Units of the (finest) lattice: dx = c̄ / cellsPerChord, dt from the peak tip speed
