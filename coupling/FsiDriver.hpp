@@ -72,6 +72,16 @@ class FsiDriver {
   const TimeSeries& series() const { return series_; }
   const PitchDynamics& pitch() const { return pitch_; }
   const FsiSetup& setup() const { return setup_; }
+  /// Saves or loads the marching state (src/run/Checkpoint.hpp: ar.value, ar.sequence): the
+  /// pitch state and history, the rows recorded so far and the step counter. The number of
+  /// steps to run stays the setup's, so a continued run may be longer.
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    pitch_.checkpoint(ar);
+    series_.checkpoint(ar);
+    ar.value("driver.step", n_);
+    ar.value("driver.done", done_);
+  }
 
  private:
   WingState stateAt(double t_s, double theta_rad, double thetaDot_rad_s, double thetaDDot_rad_s2) const;

@@ -7,6 +7,8 @@
 // energies K [E4], V [E5] [J]. Test: tests/coupling/test_FsiDriver.cpp
 #pragma once
 #include <cstddef>
+#include <string>
+#include <utility>
 #include <vector>
 #include "coupling/aero/AeroLoads.hpp"
 #include "coupling/DerivedQuantities.hpp"
@@ -31,6 +33,15 @@ struct TimeSeries {
 
   std::size_t size() const { return t_s.size(); }
   void append(const WingState& s, const AeroLoads& l, const DerivedQuantities& d);
+
+  /// Every column, with a name.
+  using Column = std::vector<double> TimeSeries::*;
+  static const std::vector<std::pair<const char*, Column>>& columns();
+  /// Saves or loads every column (archive of src/run/Checkpoint.hpp).
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    for (const auto& [name, col] : columns()) ar.sequence(std::string("series.") + name, this->*col);
+  }
 };
 
 }  // namespace wingbeat::coupling

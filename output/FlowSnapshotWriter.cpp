@@ -18,6 +18,14 @@ FlowSnapshotWriter::FlowSnapshotWriter(std::string directory, SnapshotOptions op
   if (ec) throw std::runtime_error("FlowSnapshotWriter: cannot create " + dir_ + ": " + ec.message());
 }
 
+void FlowSnapshotWriter::resume(int count, std::uintmax_t total, std::vector<PvdSeries::Entry> flow,
+                                std::vector<PvdSeries::Entry> wing) {
+  count_ = count;
+  total_ = total;
+  if (!flow.empty()) flowPvd_.restore(std::move(flow));
+  if (!wing.empty()) wingPvd_.restore(std::move(wing));
+}
+
 SnapshotBytes FlowSnapshotWriter::write(double time_s, const std::vector<ImageLevel>& levels, const WingSurface* wing) {
   SnapshotBytes b;
   const std::string id = fmt::format("{:06d}", count_);

@@ -56,6 +56,10 @@ class FlowSnapshotWriter {
   std::uintmax_t totalBytes() const { return total_; }
   const PvdSeries& flowSeries() const { return flowPvd_; }
   const PvdSeries& wingSeries() const { return wingPvd_; }
+  /// Continues a series (a restarted run): `count` snapshots of `total` bytes were written,
+  /// listed in `flow` and `wing`; the collections are rewritten to that list and the next
+  /// snapshot is number `count`.
+  void resume(int count, std::uintmax_t total, std::vector<PvdSeries::Entry> flow, std::vector<PvdSeries::Entry> wing);
 
  private:
   std::string dir_;

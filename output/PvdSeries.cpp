@@ -49,6 +49,12 @@ std::string PvdSeries::xml() const {
   return s;
 }
 
+void PvdSeries::restore(std::vector<Entry> entries) {
+  entries_ = std::move(entries);
+  writeFileAtomically(path_, xml());
+  if (!seriesPath_.empty()) writeFileAtomically(seriesPath_, seriesJson());
+}
+
 std::uintmax_t PvdSeries::add(double time_s, const std::string& relativeFile) {
   entries_.push_back({time_s, relativeFile});
   const std::string text = xml();

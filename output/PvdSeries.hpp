@@ -33,6 +33,8 @@ class PvdSeries {
   /// Appends a snapshot and rewrites the collection (and the .series); returns bytes written.
   std::uintmax_t add(double time_s, const std::string& relativeFile);
   const std::vector<Entry>& entries() const { return entries_; }
+  /// Replaces the list (a continued run, src/run/RunCheckpoint.hpp) and rewrites the files.
+  void restore(std::vector<Entry> entries);
   const std::string& path() const { return path_; }
   const std::string& seriesPath() const { return seriesPath_; }
   /// The collection's XML text.

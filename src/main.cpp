@@ -82,7 +82,9 @@ int main(int argc, char** argv) {
   run->add_option("case", casePath, "case file (TOML)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", ropt.outDir, "output directory (default runs/<case name>)");
   run->add_flag("--quiet", ropt.quiet, "no progress or result lines (errors only)");
-  run->add_flag("--overwrite", ropt.overwrite, "replace another run's outputs in the output directory");
+  auto* overwrite = run->add_flag("--overwrite", ropt.overwrite, "replace another run's outputs in the output directory");
+  run->add_option("--restart", ropt.restartDir, "continue the run in this output folder from its newest checkpoint")
+      ->excludes(overwrite);
 
   // validate
   auto* val = app.add_subcommand("validate", "run a verification case of VALIDATION.md");

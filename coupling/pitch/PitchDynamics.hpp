@@ -61,6 +61,18 @@ class PitchDynamics {
   /// Samples of the last steps, oldest first (each pushed when its step is taken).
   const std::deque<PitchSample>& history() const { return history_; }
   const PitchDynamicsConfig& config() const { return cfg_; }
+  /// Saves or loads the ODE state, its history and the held (frozen) load of the last step
+  /// (archive of src/run/Checkpoint.hpp).
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    ar.value("pitch.t", t_);
+    ar.value("pitch.theta", theta_);
+    ar.value("pitch.thetaDot", thetaDot_);
+    ar.sequence("pitch.history", history_);
+    ar.value("pitch.havePrevLoad", havePrevLoad_);
+    ar.value("pitch.prevLoadT", prevLoadT_s_);
+    ar.value("pitch.prevLoad", prevLoad_);
+  }
 
  private:
   double restoring(double t_s, double theta_rad) const;  ///< everything in [E6] except M_ae, as a moment

@@ -282,6 +282,20 @@ class GridHierarchy {
   void fence() const { space_.fence(); }
   const ExecSpace& space() const { return space_; }
 
+  /// Saves or loads the state (src/run/Checkpoint.hpp): both copies of every level (between
+  /// finest steps a coarser level's previous state is still to be read by the rescaled
+  /// explosion), the step counters and the position in the linearised sub-cycling order.
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    for (int l = 0; l < levels(); ++l) {
+      ar.view("level" + std::to_string(l) + ".pdfA", levels_[l].a.storage);
+      ar.view("level" + std::to_string(l) + ".pdfB", levels_[l].b.storage);
+    }
+    ar.value("hierarchy.coarseSteps", coarseSteps_);
+    ar.value("hierarchy.finestSteps", finestSteps_);
+    ar.value("hierarchy.cursor", cursor_);
+  }
+
  private:
   struct Level {
     Box block;

@@ -68,6 +68,13 @@ class UniformLattice {
   const ExecSpace& space() const { return space_; }
   const FaceSet& faces() const { return faces_; }
 
+  /// Saves or loads the state (src/run/Checkpoint.hpp): the post-collision copy only, since
+  /// the pull step writes every cell of the other copy before anything reads it.
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    ar.view("lattice.pdf", a_.storage);
+  }
+
  private:
   Box box_;
   FaceSet faces_;

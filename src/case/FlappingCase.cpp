@@ -191,6 +191,8 @@ FlappingCase FlappingCase::read(CaseReader& r, const std::string& sourcePath) {
   c.vtkPhases = r.numbers("output.vtk_phases", std::vector<double>{}, R{0.0, 1.0, false, true});
   c.vtkStride = int(r.integer("output.vtk_stride", 1, R{1, 64}));
   c.plots = r.boolean("output.plots", true);
+  c.checkpointEveryPeriods = r.number("output.checkpoint_every_periods", 0.0, R{0.0, 1000.0});
+  c.checkpointEveryMinutes = r.number("output.checkpoint_every_minutes", 0.0, R{0.0, 10080.0});
   if (c.scheme == "rk4" && c.mode == "passive" && c.backend == "lbm")
     throw CaseError(fmt::format("{}: pitch.scheme = \"rk4\" needs the loads at trial states, which the LBM cannot "
                                 "give; use heun-frozen or predictor-corrector", r.name()));
@@ -276,6 +278,8 @@ std::string FlappingCase::resolvedToml() const {
   o.insert_or_assign("vtk_phases", array(vtkPhases));
   o.insert_or_assign("vtk_stride", vtkStride);
   o.insert_or_assign("plots", plots);
+  o.insert_or_assign("checkpoint_every_periods", checkpointEveryPeriods);
+  o.insert_or_assign("checkpoint_every_minutes", checkpointEveryMinutes);
   std::ostringstream s;
   s << "# wingbeat resolved case (every default filled in); SI units, angles in degrees (_deg)\n" << root << "\n";
   return s.str();

@@ -70,6 +70,9 @@ struct FlappingCase {
   std::vector<double> vtkPhases;       ///< phases t/T in [0,1) of every period (overrides vtkEveryPeriods)
   int vtkStride = 1;
   bool plots = true;
+  /// Checkpoints (src/run/RunCheckpoint.hpp) every that many periods / minutes of wall time
+  /// (0: off); with either on, also one at the end of the run.
+  double checkpointEveryPeriods = 0, checkpointEveryMinutes = 0;
 
   static FlappingCase read(CaseReader& r, const std::string& sourcePath);
   /// The case with every value filled in, as TOML text.

@@ -50,6 +50,12 @@ class LbmWingBackend final : public coupling::AerodynamicBackend {
   void advance() { flow_->advance(); }
   std::string name() const override { return "lbm"; }
   Flow& flow() { return *flow_; }
+  /// Saves or loads the flow and the last wing state (src/run/Checkpoint.hpp).
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    flow_->checkpoint(ar);
+    ar.value("wing.state", state_);
+  }
 
  private:
   geometry::Pose pose() const { return geometry::Pose::fromEulerZYX(state_.phi_rad, state_.theta_rad, 0.0, O_); }

@@ -182,6 +182,28 @@ class MovingBodies {
                            (X_m[2] - frame_.origin_m[2]) / frame_.dx_m);
   }
 
+  /// Saves or loads the state carried from step to step (src/run/Checkpoint.hpp): masks and
+  /// plate sides, the swept-load ring and each closed body's last motion. Links, bounce-back
+  /// values and loads are rebuilt by every prepare() from these and the pose.
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    ar.view("bodies.mask", mask_);
+    ar.view("bodies.maskOld", oldMask_);
+    ar.view("bodies.plateSide", plateSide_);
+    ar.sequence("bodies.sweptRing", swept_);
+    ar.value("bodies.sweptStep", sweptStep_);
+    const auto eigen = [&ar](const std::string& name, auto& x) { ar.raw(name, x.data(), sizeof(double) * x.size()); };
+    for (std::size_t b = 0; b < previous_.size(); ++b) {
+      auto& m = previous_[b];
+      const std::string p = "bodies.previous" + std::to_string(b);
+      eigen(p + ".rotation", m.pose.rotation);
+      eigen(p + ".translation", m.pose.translation_m);
+      eigen(p + ".velocity", m.velocity_mps);
+      eigen(p + ".omega", m.omega_radps);
+      eigen(p + ".reference", m.reference_m);
+    }
+  }
+
  private:
   struct ClearBit {
     Kokkos::View<std::uint8_t*, Mem> m;

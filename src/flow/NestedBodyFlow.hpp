@@ -74,6 +74,12 @@ class NestedBodyFlow {
   void advance() {
     h_.stepFinest([this](field_type& a) { coupling_.scatter(a); });
   }
+  /// Saves or loads the state between finest steps (src/run/Checkpoint.hpp).
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    h_.checkpoint(ar);
+    coupling_.checkpoint(ar);
+  }
   /// True when every level is at the same time (between level-0 steps).
   bool levelsAligned() const { return h_.finestSteps() % (std::int64_t(1) << h_.finest()) == 0; }
 

@@ -91,6 +91,15 @@ class UniformBodyFlow {
 
   Eigen::Vector3d toCells(const Eigen::Vector3d& X_m) const { return coupling_.toCells(X_m); }
 
+  /// Saves or loads the state between steps (src/run/Checkpoint.hpp).
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    if (prepared_) throw std::logic_error("UniformBodyFlow::checkpoint between prepare() and advance()");
+    lat_.checkpoint(ar);
+    coupling_.checkpoint(ar);
+    ar.value("flow.step", step_);
+  }
+
  private:
   static std::array<bool, 3> periodicAxes(const kernels::FaceSet& faces) {
     std::array<bool, 3> p{};

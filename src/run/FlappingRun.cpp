@@ -35,6 +35,7 @@
 #include "src/run/FlowDivergence.hpp"
 #include "src/run/MemoryEstimate.hpp"
 #include "src/run/RunDirectory.hpp"
+#include "src/run/RunCheckpoint.hpp"
 #include "src/run/RunOutputs.hpp"
 #include "src/run/StopSignal.hpp"
 
@@ -224,6 +225,12 @@ Plan planRun(const FlappingCase& c, const RunOptions& opt) {
   p.Re = 2 * (2 * p.phiDotMax / (2 * M_PI * c.frequency_Hz)) * c.frequency_Hz * p.pp.r2hat * p.pp.span_m *
          p.pp.meanChord_m / c.viscosity_m2s;
   p.dir = opt.outDir.empty() ? fs::path("runs") / c.name : fs::path(opt.outDir);
+  if (!opt.restartDir.empty()) {
+    if (!opt.outDir.empty() && fs::path(opt.outDir).lexically_normal() != fs::path(opt.restartDir).lexically_normal())
+      throw CaseError(fmt::format("--restart {} continues the run in that folder; drop --out {}", opt.restartDir,
+                                  opt.outDir));
+    p.dir = opt.restartDir;
+  }
   return p;
 }
 
@@ -236,7 +243,28 @@ struct Flow {
   std::function<std::optional<DivergenceHit>()> divergence;          ///< null: nothing to scan
   nlohmann::json grid = nlohmann::json::object();
   double cells = 0;  ///< cell updates per (finest) step
+  std::function<void(CheckpointWriter&)> save;  ///< the flow's state (null: quasi-steady)
+  std::function<void(CheckpointReader&)> load;
 };
+
+template <class Backend>
+void bindCheckpoint(Flow& f, const std::shared_ptr<Backend>& b) {
+  f.save = [b](CheckpointWriter& w) { b->checkpoint(w); };
+  f.load = [b](CheckpointReader& r) { b->checkpoint(r); };
+}
+
+/// What a checkpoint must match to continue this run (src/run/RunCheckpoint.hpp).
+CheckpointIdentity checkpointIdentity(const FlappingCase& c, const Plan& p) {
+  CheckpointIdentity id;
+  id.caseToml = restartInvariantToml(c);
+  id.build = buildId();
+  id.totalSteps = p.totalSteps;
+  if (p.uniform) id.grid.push_back({p.uniform->frame.box.nx, p.uniform->frame.box.ny, p.uniform->frame.box.nz});
+  if (p.nested)
+    for (const auto& l : p.nested->spec.levels) id.grid.push_back({l.n[0], l.n[1], l.n[2]});
+  if (!id.grid.empty()) id.precision = c.precision;
+  return id;
+}
 
 nlohmann::json uniformGridJson(const FlappingCase& c, const Plan& p) {
   const auto& g = *p.uniform;
@@ -277,6 +305,7 @@ void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotW
                                                 g.units.tau(), c.density_kgm3, g.rotationPoint_m);
   b->flow().setSponge(g.sponge);
   f.advance = [b] { b->advance(); };
+  bindCheckpoint(f, b);
   f.divergence = [b, frame = g.frame, o = g.rotationPoint_m, tau = g.units.tau(), lim = c.maxLatticeSpeed] {
     return scanUniformLattice<TT>(b->flow().lattice(), frame, o, tau, lim);
   };
@@ -308,6 +337,7 @@ void setupNested(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWr
     return std::make_unique<FlowT>(g.spec, g.origin0_m, g.dx0_m, g.dt0_s, c.density_kgm3, std::vector<BodySpec>{wing});
   });
   f.advance = [b] { b->advance(); };
+  bindCheckpoint(f, b);
   f.divergence = [b, o0 = g.origin0_m, dx0 = g.dx0_m, o = g.rotationPoint_m, lim = c.maxLatticeSpeed] {
     return scanHierarchy<TT>(b->flow().hierarchy(), o0, dx0, o, lim);
   };
@@ -423,6 +453,7 @@ struct Outcome {
   std::string failure;
   int signal = 0;
   double loopWall_s = 0, mlups = 0;
+  nlohmann::json checkpoint;  ///< the last checkpoint written (path, step, bytes, seconds)
 };
 
 /// The summary.json object: metadata, grid, and the cycle averages of the finished periods
@@ -444,6 +475,7 @@ nlohmann::json buildSummary(const FlappingCase& c, const Plan& p, const Flow& f,
   j["wall_s"] = wall_s;
   j["mlups"] = o.mlups;
   j["grid"] = f.grid;
+  if (!o.checkpoint.is_null()) j["checkpoint"] = o.checkpoint;
   j["t_end_s"] = ts.size() ? ts.t_s.back() : 0.0;
   if (vtk) j["vtk"] = {{"snapshots", vtk->snapshots()}, {"bytes", double(vtk->totalBytes())}};
   if (!o.failure.empty()) j["error"] = o.failure;
@@ -510,19 +542,21 @@ bool advanceOrFail(coupling::FsiDriver& driver, Outcome& o) {
   }
 }
 
-/// Runs the coupled steps to the end, a stop signal, a divergence or non-finite loads.
+/// Runs the coupled steps, from wherever the driver stands (0, or a checkpoint's step), to the
+/// end, a stop signal, a divergence or non-finite loads; checkpoints when due.
 Outcome march(const FlappingCase& c, const Plan& p, const Flow& f, coupling::FsiDriver& driver, bool quiet,
-              const std::function<void(Outcome)>& publish) {
+              const std::function<void(Outcome)>& publish, CheckpointSchedule& checkpoints,
+              const std::function<nlohmann::json(long)>& checkpoint) {
   Outcome o;
   Progress progress(quiet, driver.totalSteps(), p.T);
   Republisher republish(p.stepsPerPeriod, p.totalSteps);
   const auto tl = std::chrono::steady_clock::now();
-  const long scanEvery = std::max(1L, p.stepsPerPeriod / 50);
+  const long scanEvery = std::max(1L, p.stepsPerPeriod / 50), n0 = driver.stepsTaken();
   while (advanceOrFail(driver, o)) {
     const auto& ts = driver.series();
     const long n = driver.stepsTaken();
     const double w = wallSince(tl);
-    o.mlups = f.cells * n / std::max(w, 1e-9) / 1e6;
+    o.mlups = f.cells * double(n - n0) / std::max(w, 1e-9) / 1e6;
     if (lastRowBad(ts)) {
       o.status = "diverged";
       o.failure = lossOfLoadsMessage(c, p, ts);
@@ -539,6 +573,7 @@ Outcome march(const FlappingCase& c, const Plan& p, const Flow& f, coupling::Fsi
     }
     if (o.status != "finished") break;
     progress.update(n, n * p.s.dt_s, driver.pitch().theta_rad(), ts.size() ? ts.lift_N.back() : 0, w, o.mlups);
+    if (checkpoints.due(n)) o.checkpoint = checkpoint(n);
     if (republish.due(n) && n < driver.totalSteps()) {
       Outcome running = o;
       running.status = "running";
@@ -600,7 +635,10 @@ RunResult runFlappingCase(const FlappingCase& c, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   for (const auto& w : caseWarnings(c)) fmt::print(stderr, "warning: {}: {}\n", c.sourcePath, w);
   Plan p = planRun(c, opt);  // every refusal happens here, before OUT is touched
-  RunDirectory dir(p.dir, opt.overwrite);
+  const CheckpointIdentity ckId = checkpointIdentity(c, p);
+  std::optional<FoundCheckpoint> resume;
+  if (!opt.restartDir.empty()) resume = findRestartCheckpoint(p.dir, ckId);  // reads only
+  RunDirectory dir(p.dir, opt.overwrite, resume.has_value());
   output::writeFileAtomically((dir / "case.toml").string(), c.resolvedToml());
   output::SnapshotSchedule schedule;
   auto vtk = makeSnapshotWriter(c, p, schedule);
@@ -617,17 +655,47 @@ RunResult runFlappingCase(const FlappingCase& c, const RunOptions& opt) {
       }
       f.advance();
     });
+  const RunState state{&driver, f.save, f.load, &snapshotDue, vtk.get()};
+  if (resume) {
+    const auto tr = std::chrono::steady_clock::now();
+    loadCheckpoint(*resume, state);
+    if (!opt.quiet)
+      fmt::print("continuing from {} at step {} (t = {:.4g} ms, period {:.2f}; loaded in {:.2f} s)\n", resume->path,
+                 resume->step, resume->t_s * 1e3, resume->t_s / p.T, wallSince(tr));
+  }
   StopSignalScope signals;
   auto publish = [&](Outcome o) {
     publishOutputs(dir.path(), driver.series(), finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get()));
   };
-  Outcome o = march(c, p, f, driver, opt.quiet, publish);
+  CheckpointSchedule checkpoints(c.checkpointEveryPeriods > 0 ? std::max(1L, std::lround(c.checkpointEveryPeriods *
+                                                                                           double(p.stepsPerPeriod)))
+                                                              : 0,
+                                 c.checkpointEveryMinutes, p.totalSteps);
+  auto checkpoint = [&](long n) {
+    const auto w = writeCheckpoint(dir.path(), ckId, n, double(n) * p.s.dt_s, state);
+    checkpoints.written();
+    if (!opt.quiet && !isatty(fileno(stdout)))
+      fmt::print("  checkpoint at step {}: {} ({:.1f} MB in {:.2f} s)\n", n, w.path, double(w.bytes) / 1e6, w.seconds);
+    return nlohmann::json{{"path", w.path}, {"step", n}, {"bytes", w.bytes}, {"write_s", w.seconds}};
+  };
+  Outcome o = march(c, p, f, driver, opt.quiet, publish, checkpoints, checkpoint);
+  if (o.status == "interrupted") {
+    try {
+      o.checkpoint = checkpoint(driver.stepsTaken());
+    } catch (const std::exception& e) {
+      fmt::print(stderr, "warning: no checkpoint written: {}\n", e.what());
+    }
+  }
   const nlohmann::json j = finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get());
   publishOutputs(dir.path(), driver.series(), j);
 
   RunResult res{o.status, 0, 0, 0, wallSince(t0), o.mlups, dir.path().string(), o.signal};
   if (o.status != "finished") {
-    if (o.status == "interrupted")
+    if (o.status == "interrupted" && !o.checkpoint.is_null())
+      fmt::print(stderr, "{}; summary.json (status \"interrupted\"), timeseries.csv so far and {} in {}/; to "
+                 "continue: wingbeat run {} --restart {}\n", o.failure, kCheckpointName, res.outDir, c.sourcePath,
+                 res.outDir);
+    else if (o.status == "interrupted")
       fmt::print(stderr, "{}; summary.json (status \"interrupted\") and timeseries.csv so far in {}/; to start "
                  "again, rerun with --overwrite\n", o.failure, res.outDir);
     else

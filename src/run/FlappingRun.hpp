@@ -25,6 +25,7 @@ struct RunOptions {
   std::string outDir;  ///< empty: runs/<case name>
   bool quiet = false;
   bool overwrite = false;  ///< replace another run's outputs in outDir (else refused)
+  std::string restartDir{};  ///< continue the run in this folder from its newest checkpoint
   int threads = 1;         ///< host threads (for the run-time estimate)
 };
 

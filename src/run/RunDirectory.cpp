@@ -12,7 +12,8 @@ namespace wingbeat {
 namespace fs = std::filesystem;
 namespace {
 
-const char* const kOutputs[] = {"summary.json", "timeseries.csv", "vtk", "plots", nullptr};
+const char* const kOutputs[] = {"summary.json", "timeseries.csv", "vtk", "plots", "checkpoint.bin",
+                                "checkpoint.prev.bin", nullptr};
 
 bool processAlive(long pid) { return pid > 0 && (::kill(pid_t(pid), 0) == 0 || errno == EPERM); }
 
@@ -58,17 +59,25 @@ void checkPlainName(const std::string& name, const std::string& sourcePath) {
 
 const char* const* RunDirectory::outputNames() { return kOutputs; }
 
-RunDirectory::RunDirectory(fs::path dir, bool overwrite) : dir_(std::move(dir)), lock_(dir_ / ".wingbeat.lock") {
+RunDirectory::RunDirectory(fs::path dir, bool overwrite, bool resume)
+    : dir_(std::move(dir)), lock_(dir_ / ".wingbeat.lock") {
   fs::create_directories(dir_);
   takeLock(lock_, dir_);
+  if (resume) {
+    removeStaleTemporaries(dir_);
+    return;
+  }
   try {
     std::string found;
     for (auto n = kOutputs; *n; ++n)
       if (fs::exists(dir_ / *n)) found += (found.empty() ? "" : ", ") + std::string(*n);
     if (!found.empty() && !overwrite)
       throw CaseError(fmt::format("output folder {} holds another run's outputs ({}); give --overwrite to replace "
-                                  "them, or another --out",
-                                  dir_.string(), found));
+                                  "them{}, or another --out",
+                                  dir_.string(), found,
+                                  fs::exists(dir_ / "checkpoint.bin") || fs::exists(dir_ / "checkpoint.prev.bin")
+                                      ? ", --restart " + dir_.string() + " to continue that run from its checkpoint"
+                                      : std::string()));
     for (auto n = kOutputs; *n; ++n) fs::remove_all(dir_ / *n);
     removeStaleTemporaries(dir_);
   } catch (...) {

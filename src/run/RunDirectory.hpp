@@ -21,8 +21,9 @@ void checkPlainName(const std::string& name, const std::string& sourcePath);
 class RunDirectory {
  public:
   /// Creates `dir` if needed and takes its lock; throws CaseError (refused input: a live run
-  /// holds the lock, or old outputs without overwrite).
-  RunDirectory(std::filesystem::path dir, bool overwrite);
+  /// holds the lock, or old outputs without overwrite). `resume`: a run continued from a
+  /// checkpoint in `dir` (src/run/RunCheckpoint.hpp), whose outputs stay.
+  RunDirectory(std::filesystem::path dir, bool overwrite, bool resume = false);
   ~RunDirectory();
   RunDirectory(const RunDirectory&) = delete;
   RunDirectory& operator=(const RunDirectory&) = delete;
