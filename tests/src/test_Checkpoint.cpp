@@ -35,7 +35,7 @@ void writeSample(const std::string& path, Kokkos::View<float*> v) {
 }  // namespace
 
 TEST(Checkpoint, RoundTripOfValuesSequencesTextAndViews) {
-  const fs::path d = testing::freshTempDir("wingbeat_ckpt_format");
+  const fs::path d = wingbeat::testing::freshTempDir("wingbeat_ckpt_format");
   Kokkos::View<float*> v("v", 1000), back("back", 1000);
   Kokkos::parallel_for("fill", 1000, KOKKOS_LAMBDA(int i) { v(i) = 1.0f / float(i + 1); });
   writeSample((d / "c.bin").string(), v);
@@ -65,18 +65,18 @@ TEST(Checkpoint, RoundTripOfValuesSequencesTextAndViews) {
 }
 
 TEST(Checkpoint, DamageAndWrongSectionsAreRecognised) {
-  const fs::path d = testing::freshTempDir("wingbeat_ckpt_damage");
+  const fs::path d = wingbeat::testing::freshTempDir("wingbeat_ckpt_damage");
   Kokkos::View<float*> v("v", 100);
   const std::string path = (d / "c.bin").string();
   writeSample(path, v);
-  const std::string full = testing::readAll(path);
-  testing::writeAll(d / "t.bin", full.substr(0, full.size() / 2));
+  const std::string full = wingbeat::testing::readAll(path);
+  wingbeat::testing::writeAll(d / "t.bin", full.substr(0, full.size() / 2));
   EXPECT_NE(CheckpointReader::verify((d / "t.bin").string()).find("truncated"), std::string::npos);
   std::string flipped = full;
   flipped[full.size() / 2] ^= 1;
-  testing::writeAll(d / "f.bin", flipped);
+  wingbeat::testing::writeAll(d / "f.bin", flipped);
   EXPECT_NE(CheckpointReader::verify((d / "f.bin").string()), "");
-  testing::writeAll(d / "x.bin", "not a checkpoint at all");
+  wingbeat::testing::writeAll(d / "x.bin", "not a checkpoint at all");
   EXPECT_EQ(CheckpointReader::verify((d / "x.bin").string()), "not a wingbeat checkpoint");
   EXPECT_THROW(CheckpointReader((d / "x.bin").string()), std::runtime_error);
 
@@ -101,7 +101,7 @@ TEST(Checkpoint, PitchDynamicsContinuesBitIdentically) {
   cfg.scheme = PitchScheme::PredictorCorrector;  // uses the held load of the previous step
   const auto load = [](int n) { return PitchLoad{1e-7 * std::sin(0.1 * n), 0.0}; };
   PitchDynamics a(cfg, 0.0, 0.5, 0.0), b(cfg, 0.0, 0.5, 0.0);
-  const fs::path d = testing::freshTempDir("wingbeat_ckpt_pitch");
+  const fs::path d = wingbeat::testing::freshTempDir("wingbeat_ckpt_pitch");
   for (int n = 0; n < 37; ++n) a.step(1e-5, load(n));
   {
     CheckpointWriter w((d / "p.bin").string());

@@ -22,10 +22,11 @@ namespace {
 std::string qsCase(int periods) {
   return "[case]\nkind = \"flapping\"\nname = \"qs\"\nbackend = \"quasi-steady\"\nperiods = " + std::to_string(periods) +
          "\naverage_first_period = 1\naverage_last_period = 1\n"
-         "[quasi_steady]\nsteps_per_period = 500\nstrips = 20\n[output]\nplots = false\nrows_per_period = 50\n";
+         "[quasi_steady]\nsteps_per_period = 2000\nstrips = 50\n[output]\nplots = false\nrows_per_period = 50\n";
 }
 
-/// Starts `wingbeat run`, waits for a published summary.json, sends SIGTERM; returns the exit code.
+/// Starts `wingbeat run`, sends SIGTERM half a second after it wrote case.toml (the step loop
+/// runs then: the quasi-steady set-up takes milliseconds); returns the exit code.
 int runAndStop(const fs::path& caseFile, const fs::path& out, std::string& log) {
   const fs::path logFile = out.string() + ".log";
   const pid_t pid = fork();
@@ -38,8 +39,9 @@ int runAndStop(const fs::path& caseFile, const fs::path& out, std::string& log) 
     _exit(127);
   }
   const auto t0 = std::chrono::steady_clock::now();
-  while (!fs::exists(out / "summary.json") && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20))
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  while (!fs::exists(out / "case.toml") && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
   ::kill(pid, SIGTERM);
   int st = 0;
   waitpid(pid, &st, 0);
@@ -61,7 +63,7 @@ TEST(CheckpointSignal, StopWritesACheckpointThatContinuesBitIdentically) {
   ASSERT_GT(step, 0);
   EXPECT_NE(log.find("after step " + std::to_string(step) + " "), std::string::npos) << log;
 
-  const int periods = int(step / 500) + 2;
+  const int periods = int(step / 2000) + 2;
   writeAll(d / "short.toml", qsCase(periods));
   const auto r = runCli("--threads 1 run " + (d / "short.toml").string() + " --quiet --restart " + (d / "out").string());
   ASSERT_EQ(r.code, 0) << r.out;
