@@ -1,16 +1,19 @@
 // Tests: src/run/Checkpoint.hpp — values, sequences, text and a Kokkos view come back exactly
 // as written; a truncated or altered file is recognised (verify) and a section read under the
 // wrong name or size is refused; one `checkpoint(ar)` member saves and loads the same state
-// (PitchDynamics: the continued ODE is bit-identical to the uninterrupted one).
+// (PitchDynamics: the continued ODE is bit-identical to the uninterrupted one); when the
+// schedule of src/run/RunCheckpoint.hpp says a checkpoint is due.
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 #include "coupling/hinge/LinearHinge.hpp"
 #include "coupling/kinematics/FourierSeries.hpp"
 #include "coupling/pitch/PitchDynamics.hpp"
 #include "src/run/Checkpoint.hpp"
+#include "src/run/RunCheckpoint.hpp"
 #include "tests/src/CliRun.hpp"
 
 namespace fs = std::filesystem;
@@ -118,4 +121,21 @@ TEST(Checkpoint, PitchDynamicsContinuesBitIdentically) {
   EXPECT_EQ(a.thetaDot_rad_s(), b.thetaDot_rad_s());
   EXPECT_EQ(a.t_s(), b.t_s());
   fs::remove_all(d);
+}
+
+TEST(Checkpoint, ScheduleEveryStepsMinutesAndAtTheEnd) {
+  CheckpointSchedule off(0, 0, 100);
+  EXPECT_FALSE(off.due(100));
+  CheckpointSchedule steps(30, 0, 100);
+  EXPECT_FALSE(steps.due(29));
+  EXPECT_TRUE(steps.due(60));
+  EXPECT_FALSE(steps.due(99));
+  EXPECT_TRUE(steps.due(100));  // the end of a run with checkpoints on
+  CheckpointSchedule minutes(0, 5e-4, 100);  // 30 ms
+  minutes.written();
+  EXPECT_FALSE(minutes.due(1));
+  std::this_thread::sleep_for(std::chrono::milliseconds(60));
+  EXPECT_TRUE(minutes.due(2));
+  minutes.written();
+  EXPECT_FALSE(minutes.due(3));
 }
