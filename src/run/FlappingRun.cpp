@@ -545,8 +545,7 @@ bool advanceOrFail(coupling::FsiDriver& driver, Outcome& o) {
 /// Runs the coupled steps, from wherever the driver stands (0, or a checkpoint's step), to the
 /// end, a stop signal, a divergence or non-finite loads; checkpoints when due.
 Outcome march(const FlappingCase& c, const Plan& p, const Flow& f, coupling::FsiDriver& driver, bool quiet,
-              const std::function<void(Outcome)>& publish, CheckpointSchedule& checkpoints,
-              const std::function<nlohmann::json(long)>& checkpoint) {
+              const std::function<void(Outcome)>& publish, RunCheckpoints& checkpoints) {
   Outcome o;
   Progress progress(quiet, driver.totalSteps(), p.T);
   Republisher republish(p.stepsPerPeriod, p.totalSteps);
@@ -573,7 +572,7 @@ Outcome march(const FlappingCase& c, const Plan& p, const Flow& f, coupling::Fsi
     }
     if (o.status != "finished") break;
     progress.update(n, n * p.s.dt_s, driver.pitch().theta_rad(), ts.size() ? ts.lift_N.back() : 0, w, o.mlups);
-    if (checkpoints.due(n)) o.checkpoint = checkpoint(n);
+    if (checkpoints.due(n)) o.checkpoint = checkpoints.write(n, n * p.s.dt_s);
     if (republish.due(n) && n < driver.totalSteps()) {
       Outcome running = o;
       running.status = "running";
@@ -609,6 +608,27 @@ void makePlots(const std::string& dir, bool quiet) {
   } else if (!quiet) {
     fmt::print("note: no plots ({})\n", why);
   }
+}
+
+/// Checkpoints every output.checkpoint_every_periods (in whole steps, at least 1) and/or
+/// output.checkpoint_every_minutes.
+CheckpointSchedule checkpointSchedule(const FlappingCase& c, const Plan& p) {
+  const long every = c.checkpointEveryPeriods > 0
+                         ? std::max(1L, std::lround(c.checkpointEveryPeriods * double(p.stepsPerPeriod)))
+                         : 0;
+  return CheckpointSchedule(every, c.checkpointEveryMinutes, p.totalSteps);
+}
+
+/// Where a run that did not finish stopped, what it left and how to go on.
+void printEarlyEnd(const FlappingCase& c, const Outcome& o, const std::string& outDir) {
+  if (o.status == "interrupted" && !o.checkpoint.is_null())
+    fmt::print(stderr, "{}; summary.json (status \"interrupted\"), timeseries.csv so far and {} in {}/; to "
+               "continue: wingbeat run {} --restart {}\n", o.failure, kCheckpointName, outDir, c.sourcePath, outDir);
+  else if (o.status == "interrupted")
+    fmt::print(stderr, "{}; summary.json (status \"interrupted\") and timeseries.csv so far in {}/; to start "
+               "again, rerun with --overwrite\n", o.failure, outDir);
+  else
+    fmt::print(stderr, "error: {}; outputs so far in {}/\n", o.failure, outDir);
 }
 
 /// The summary of the whole run; a failure of the cycle averages turns the status to "failed".
@@ -655,51 +675,22 @@ RunResult runFlappingCase(const FlappingCase& c, const RunOptions& opt) {
       }
       f.advance();
     });
-  const RunState state{&driver, f.save, f.load, &snapshotDue, vtk.get()};
-  if (resume) {
-    const auto tr = std::chrono::steady_clock::now();
-    loadCheckpoint(*resume, state);
-    if (!opt.quiet)
-      fmt::print("continuing from {} at step {} (t = {:.4g} ms, period {:.2f}; loaded in {:.2f} s)\n", resume->path,
-                 resume->step, resume->t_s * 1e3, resume->t_s / p.T, wallSince(tr));
-  }
+  RunCheckpoints checkpoints(dir.path(), ckId, RunState{&driver, f.save, f.load, &snapshotDue, vtk.get()},
+                             checkpointSchedule(c, p), opt.quiet);
+  if (resume) checkpoints.load(*resume, p.T);  // then the same loop as from step 0
   StopSignalScope signals;
   auto publish = [&](Outcome o) {
     publishOutputs(dir.path(), driver.series(), finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get()));
   };
-  CheckpointSchedule checkpoints(c.checkpointEveryPeriods > 0 ? std::max(1L, std::lround(c.checkpointEveryPeriods *
-                                                                                           double(p.stepsPerPeriod)))
-                                                              : 0,
-                                 c.checkpointEveryMinutes, p.totalSteps);
-  auto checkpoint = [&](long n) {
-    const auto w = writeCheckpoint(dir.path(), ckId, n, double(n) * p.s.dt_s, state);
-    checkpoints.written();
-    if (!opt.quiet && !isatty(fileno(stdout)))
-      fmt::print("  checkpoint at step {}: {} ({:.1f} MB in {:.2f} s)\n", n, w.path, double(w.bytes) / 1e6, w.seconds);
-    return nlohmann::json{{"path", w.path}, {"step", n}, {"bytes", w.bytes}, {"write_s", w.seconds}};
-  };
-  Outcome o = march(c, p, f, driver, opt.quiet, publish, checkpoints, checkpoint);
-  if (o.status == "interrupted") {
-    try {
-      o.checkpoint = checkpoint(driver.stepsTaken());
-    } catch (const std::exception& e) {
-      fmt::print(stderr, "warning: no checkpoint written: {}\n", e.what());
-    }
-  }
+  Outcome o = march(c, p, f, driver, opt.quiet, publish, checkpoints);
+  const long n = driver.stepsTaken();
+  if (o.status == "interrupted") o.checkpoint = checkpoints.writeOnStop(n, double(n) * p.s.dt_s);
   const nlohmann::json j = finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get());
   publishOutputs(dir.path(), driver.series(), j);
 
   RunResult res{o.status, 0, 0, 0, wallSince(t0), o.mlups, dir.path().string(), o.signal};
   if (o.status != "finished") {
-    if (o.status == "interrupted" && !o.checkpoint.is_null())
-      fmt::print(stderr, "{}; summary.json (status \"interrupted\"), timeseries.csv so far and {} in {}/; to "
-                 "continue: wingbeat run {} --restart {}\n", o.failure, kCheckpointName, res.outDir, c.sourcePath,
-                 res.outDir);
-    else if (o.status == "interrupted")
-      fmt::print(stderr, "{}; summary.json (status \"interrupted\") and timeseries.csv so far in {}/; to start "
-                 "again, rerun with --overwrite\n", o.failure, res.outDir);
-    else
-      fmt::print(stderr, "error: {}; outputs so far in {}/\n", o.failure, res.outDir);
+    printEarlyEnd(c, o, res.outDir);
     return res;
   }
   res.meanLift_uN = j["mean_lift_uN"].get<double>();

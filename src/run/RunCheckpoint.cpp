@@ -1,6 +1,7 @@
 // Implements: src/run/RunCheckpoint.hpp.
 #include "src/run/RunCheckpoint.hpp"
 #include <Kokkos_Core.hpp>
+#include <unistd.h>
 #include <cstdio>
 #include <fmt/format.h>
 #include <map>
@@ -227,6 +228,32 @@ void loadCheckpoint(const FoundCheckpoint& f, const RunState& s) {
   visitRunState(in, s);
   std::uint64_t sum = 0;
   in.value("end", sum);  // verified by findRestartCheckpoint
+}
+
+nlohmann::json RunCheckpoints::write(long step, double t_s) {
+  const auto w = writeCheckpoint(dir_, id_, step, t_s, state_);
+  schedule_.written();
+  if (!quiet_ && !isatty(fileno(stdout)))
+    fmt::print("  checkpoint at step {}: {} ({:.1f} MB in {:.2f} s)\n", step, w.path, double(w.bytes) / 1e6, w.seconds);
+  return {{"path", w.path}, {"step", step}, {"bytes", w.bytes}, {"write_s", w.seconds}};
+}
+
+nlohmann::json RunCheckpoints::writeOnStop(long step, double t_s) {
+  try {
+    return write(step, t_s);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "warning: no checkpoint written: {}\n", e.what());
+    return nullptr;
+  }
+}
+
+void RunCheckpoints::load(const FoundCheckpoint& f, double period_s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  loadCheckpoint(f, state_);
+  if (!quiet_)
+    fmt::print("continuing from {} at step {} (t = {:.4g} ms, period {:.2f}; loaded in {:.2f} s)\n", f.path, f.step,
+               f.t_s * 1e3, f.t_s / period_s,
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 
 }  // namespace wingbeat

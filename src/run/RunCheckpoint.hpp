@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 #include "coupling/FsiDriver.hpp"
@@ -97,6 +98,29 @@ class CheckpointSchedule {
   double minutes_;
   long total_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+/// The checkpoints of one run: when due, written into the run folder, reported (a log line
+/// unless quiet or on a terminal, where the progress line is being rewritten).
+class RunCheckpoints {
+ public:
+  RunCheckpoints(std::filesystem::path dir, CheckpointIdentity id, RunState state, CheckpointSchedule schedule,
+                 bool quiet)
+      : dir_(std::move(dir)), id_(std::move(id)), state_(std::move(state)), schedule_(schedule), quiet_(quiet) {}
+  bool due(long step) const { return schedule_.due(step); }
+  /// Writes the state after `step`; returns {path, step, bytes, write_s} for summary.json.
+  nlohmann::json write(long step, double t_s);
+  /// As write, for a run being stopped: a failure is a warning (returns null), not an error.
+  nlohmann::json writeOnStop(long step, double t_s);
+  /// Loads a found checkpoint into the run (built from step 0), with a line saying so.
+  void load(const FoundCheckpoint& f, double period_s);
+
+ private:
+  std::filesystem::path dir_;
+  CheckpointIdentity id_;
+  RunState state_;
+  CheckpointSchedule schedule_;
+  bool quiet_;
 };
 
 }  // namespace wingbeat
