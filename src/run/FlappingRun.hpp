@@ -10,6 +10,9 @@
 //                    "running" (republished at each finished period), then "finished",
 //                    "diverged", "interrupted" (SIGINT/SIGTERM) or "failed",
 //   vtk/             flow fields and wing surface (.pvd series) when asked for,
+//   checkpoint.bin   the last checkpoint (and checkpoint.prev.bin the one before) when
+//                    output.checkpoint_every_* asks for them, and on SIGINT/SIGTERM
+//                    (src/run/RunCheckpoint.hpp); RunOptions::restartDir continues from one,
 //   plots/           PNG plots (output/plot_run.py),
 // and prints the headline results. Every input check (file contents, inertia, tau, memory) runs
 // before the run directory is touched; the directory is locked while the run lives

@@ -65,7 +65,7 @@ void expectBitIdenticalRestart(const std::string& name, const std::string& lbm, 
   EXPECT_NE(b.out.find("skipped"), std::string::npos) << b.out;
   EXPECT_NE(b.out.find("at step 69"), std::string::npos) << b.out;
 
-  EXPECT_EQ(readAll(d / "A" / "timeseries.csv"), readAll(d / "B" / "timeseries.csv")) << "theta(t), loads";
+  EXPECT_TRUE(readAll(d / "A" / "timeseries.csv") == readAll(d / "B" / "timeseries.csv")) << "theta(t), loads";
   const auto sa = sectionsByName(d / "A" / "checkpoint.bin"), sb = sectionsByName(d / "B" / "checkpoint.bin");
   for (const auto& p : pdfs) {
     ASSERT_TRUE(sa.count(p)) << p;
@@ -76,7 +76,7 @@ void expectBitIdenticalRestart(const std::string& name, const std::string& lbm, 
     ASSERT_TRUE(sa.count(s)) << s;
     EXPECT_EQ(sa.at(s).hash, sb.at(s).hash) << s;
   }
-  EXPECT_EQ(readAll(d / "A" / "checkpoint.bin"), readAll(d / "B" / "checkpoint.bin")) << "every section";
+  EXPECT_TRUE(readAll(d / "A" / "checkpoint.bin") == readAll(d / "B" / "checkpoint.bin")) << "every section";
   const auto ja = nlohmann::json::parse(readAll(d / "A" / "summary.json"));
   const auto jb = nlohmann::json::parse(readAll(d / "B" / "summary.json"));
   EXPECT_EQ(jb.at("status"), "finished");
@@ -108,8 +108,8 @@ TEST(CheckpointRestart, FinishedRunContinuesForMorePeriods) {
   ASSERT_EQ(run(d / "one.toml", "--out " + (d / "ext").string()).code, 0);
   const auto r = run(d / "two.toml", "--restart " + (d / "ext").string());
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_EQ(readAll(d / "long" / "timeseries.csv"), readAll(d / "ext" / "timeseries.csv"));
-  EXPECT_EQ(readAll(d / "long" / "checkpoint.bin"), readAll(d / "ext" / "checkpoint.bin"));
+  EXPECT_TRUE(readAll(d / "long" / "timeseries.csv") == readAll(d / "ext" / "timeseries.csv"));
+  EXPECT_TRUE(readAll(d / "long" / "checkpoint.bin") == readAll(d / "ext" / "checkpoint.bin"));
   fs::remove_all(d);
 }
 
@@ -135,7 +135,7 @@ TEST(CheckpointRestart, RefusesAnotherCaseGridOrPrecisionAndTouchesNothing) {
     const auto r = run(d / (c.name + ".toml"), "--restart " + (d / "A").string());
     EXPECT_EQ(r.code, 2) << c.name << ": " << r.out;
     for (const auto& s : c.says) EXPECT_NE(r.out.find(s), std::string::npos) << c.name << " lacks '" << s << "': " << r.out;
-    EXPECT_EQ(folderContents(d / "A"), before) << c.name << ": the folder was modified";
+    EXPECT_TRUE(folderContents(d / "A") == before) << c.name << ": the folder was modified";
   }
   fs::create_directories(d / "empty");
   const auto none = run(d / "tiny.toml", "--restart " + (d / "empty").string());

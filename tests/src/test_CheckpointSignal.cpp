@@ -69,7 +69,7 @@ TEST(CheckpointSignal, StopWritesACheckpointThatContinuesBitIdentically) {
   ASSERT_EQ(r.code, 0) << r.out;
   const auto ref = runCli("--threads 1 run " + (d / "short.toml").string() + " --quiet --out " + (d / "ref").string());
   ASSERT_EQ(ref.code, 0) << ref.out;
-  EXPECT_EQ(readAll(d / "out" / "timeseries.csv"), readAll(d / "ref" / "timeseries.csv"));
+  EXPECT_TRUE(readAll(d / "out" / "timeseries.csv") == readAll(d / "ref" / "timeseries.csv"));
   const auto js = nlohmann::json::parse(readAll(d / "out" / "summary.json"));
   EXPECT_EQ(js.at("status"), "finished");
   EXPECT_EQ(js.at("periods_done").get<int>(), periods);
