@@ -36,6 +36,7 @@
 #include "src/run/FlowDivergence.hpp"
 #include "src/run/MemoryEstimate.hpp"
 #include "src/run/RunDirectory.hpp"
+#include "src/run/RunCheckpoint.hpp"
 #include "src/run/RunOutputs.hpp"
 #include "src/run/StopSignal.hpp"
 
@@ -225,6 +226,12 @@ Plan planRun(const FlappingCase& c, const RunOptions& opt) {
   p.Re = 2 * (2 * p.phiDotMax / (2 * M_PI * c.frequency_Hz)) * c.frequency_Hz * p.pp.r2hat * p.pp.span_m *
          p.pp.meanChord_m / c.viscosity_m2s;
   p.dir = opt.outDir.empty() ? fs::path("runs") / c.name : fs::path(opt.outDir);
+  if (!opt.restartDir.empty()) {
+    if (!opt.outDir.empty() && fs::path(opt.outDir).lexically_normal() != fs::path(opt.restartDir).lexically_normal())
+      throw CaseError(fmt::format("--restart {} continues the run in that folder; drop --out {}", opt.restartDir,
+                                  opt.outDir));
+    p.dir = opt.restartDir;
+  }
   return p;
 }
 
@@ -237,7 +244,28 @@ struct Flow {
   std::function<std::optional<DivergenceHit>()> divergence;          ///< null: nothing to scan
   nlohmann::json grid = nlohmann::json::object();
   double cells = 0;  ///< cell updates per (finest) step
+  std::function<void(CheckpointWriter&)> save;  ///< the flow's state (null: quasi-steady)
+  std::function<void(CheckpointReader&)> load;
 };
+
+template <class Backend>
+void bindCheckpoint(Flow& f, const std::shared_ptr<Backend>& b) {
+  f.save = [b](CheckpointWriter& w) { b->checkpoint(w); };
+  f.load = [b](CheckpointReader& r) { b->checkpoint(r); };
+}
+
+/// What a checkpoint must match to continue this run (src/run/RunCheckpoint.hpp).
+CheckpointIdentity checkpointIdentity(const FlappingCase& c, const Plan& p) {
+  CheckpointIdentity id;
+  id.caseToml = restartInvariantToml(c);
+  id.build = buildId();
+  id.totalSteps = p.totalSteps;
+  if (p.uniform) id.grid.push_back({p.uniform->frame.box.nx, p.uniform->frame.box.ny, p.uniform->frame.box.nz});
+  if (p.nested)
+    for (const auto& l : p.nested->spec.levels) id.grid.push_back({l.n[0], l.n[1], l.n[2]});
+  if (!id.grid.empty()) id.precision = c.precision;
+  return id;
+}
 
 nlohmann::json uniformGridJson(const FlappingCase& c, const Plan& p) {
   const auto& g = *p.uniform;
@@ -278,6 +306,7 @@ void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotW
                                                 g.units.tau(), c.density_kgm3, g.rotationPoint_m);
   b->flow().setSponge(g.sponge);
   f.advance = [b] { b->advance(); };
+  bindCheckpoint(f, b);
   f.divergence = [b, frame = g.frame, o = g.rotationPoint_m, tau = g.units.tau(), lim = c.maxLatticeSpeed] {
     return scanUniformLattice<TT>(b->flow().lattice(), frame, o, tau, lim);
   };
@@ -309,6 +338,7 @@ void setupNested(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWr
     return std::make_unique<FlowT>(g.spec, g.origin0_m, g.dx0_m, g.dt0_s, c.density_kgm3, std::vector<BodySpec>{wing});
   });
   f.advance = [b] { b->advance(); };
+  bindCheckpoint(f, b);
   f.divergence = [b, o0 = g.origin0_m, dx0 = g.dx0_m, o = g.rotationPoint_m, lim = c.maxLatticeSpeed] {
     return scanHierarchy<TT>(b->flow().hierarchy(), o0, dx0, o, lim);
   };
@@ -424,6 +454,7 @@ struct Outcome {
   std::string failure;
   int signal = 0;
   double loopWall_s = 0, mlups = 0;
+  nlohmann::json checkpoint;  ///< the last checkpoint written (path, step, bytes, seconds)
 };
 
 /// The summary.json object: metadata, grid, and the cycle averages of the finished periods
@@ -446,6 +477,7 @@ nlohmann::json buildSummary(const FlappingCase& c, const Plan& p, const Flow& f,
   j["mlups"] = o.mlups;
   j["timing"] = flow::phaseTimingJson();
   j["grid"] = f.grid;
+  if (!o.checkpoint.is_null()) j["checkpoint"] = o.checkpoint;
   j["t_end_s"] = ts.size() ? ts.t_s.back() : 0.0;
   if (vtk) j["vtk"] = {{"snapshots", vtk->snapshots()}, {"bytes", double(vtk->totalBytes())}};
   if (!o.failure.empty()) j["error"] = o.failure;
@@ -513,21 +545,22 @@ bool advanceOrFail(coupling::FsiDriver& driver, Outcome& o) {
   }
 }
 
-/// Runs the coupled steps to the end, a stop signal, a divergence or non-finite loads.
+/// Runs the coupled steps, from wherever the driver stands (0, or a checkpoint's step), to the
+/// end, a stop signal, a divergence or non-finite loads; checkpoints when due.
 Outcome march(const FlappingCase& c, const Plan& p, const Flow& f, coupling::FsiDriver& driver, const RunOptions& opt,
-              const std::function<void(Outcome)>& publish) {
+              const std::function<void(Outcome)>& publish, RunCheckpoints& checkpoints) {
   Outcome o;
   const bool quiet = opt.quiet;
   flow::startPhaseTiming();
   Progress progress(quiet, driver.totalSteps(), p.T);
   Republisher republish(p.stepsPerPeriod, p.totalSteps);
   const auto tl = std::chrono::steady_clock::now();
-  const long scanEvery = std::max(1L, p.stepsPerPeriod / 50);
+  const long scanEvery = std::max(1L, p.stepsPerPeriod / 50), n0 = driver.stepsTaken();
   while (advanceOrFail(driver, o)) {
     const auto& ts = driver.series();
     const long n = driver.stepsTaken();
     const double w = wallSince(tl);
-    o.mlups = f.cells * n / std::max(w, 1e-9) / 1e6;
+    o.mlups = f.cells * double(n - n0) / std::max(w, 1e-9) / 1e6;
     if (lastRowBad(ts)) {
       o.status = "diverged";
       o.failure = lossOfLoadsMessage(c, p, ts);
@@ -545,6 +578,10 @@ Outcome march(const FlappingCase& c, const Plan& p, const Flow& f, coupling::Fsi
     if (o.status == "finished" && opt.maxSteps > 0 && n >= opt.maxSteps) o.status = "stopped";
     if (o.status != "finished") break;
     progress.update(n, n * p.s.dt_s, driver.pitch().theta_rad(), ts.size() ? ts.lift_N.back() : 0, w, o.mlups);
+    if (checkpoints.due(n)) {
+      kernels::PhaseScope timed(kernels::Phase::Output);
+      o.checkpoint = checkpoints.write(n, n * p.s.dt_s);
+    }
     if (republish.due(n) && n < driver.totalSteps()) {
       Outcome running = o;
       running.status = "running";
@@ -584,6 +621,27 @@ void makePlots(const std::string& dir, bool quiet) {
   }
 }
 
+/// Checkpoints every output.checkpoint_every_periods (in whole steps, at least 1) and/or
+/// output.checkpoint_every_minutes.
+CheckpointSchedule checkpointSchedule(const FlappingCase& c, const Plan& p) {
+  const long every = c.checkpointEveryPeriods > 0
+                         ? std::max(1L, std::lround(c.checkpointEveryPeriods * double(p.stepsPerPeriod)))
+                         : 0;
+  return CheckpointSchedule(every, c.checkpointEveryMinutes, p.totalSteps);
+}
+
+/// Where a run that did not finish stopped, what it left and how to go on.
+void printEarlyEnd(const FlappingCase& c, const Outcome& o, const std::string& outDir) {
+  if (o.status == "interrupted" && !o.checkpoint.is_null())
+    fmt::print(stderr, "{}; summary.json (status \"interrupted\"), timeseries.csv so far and {} in {}/; to "
+               "continue: wingbeat run {} --restart {}\n", o.failure, kCheckpointName, outDir, c.sourcePath, outDir);
+  else if (o.status == "interrupted")
+    fmt::print(stderr, "{}; summary.json (status \"interrupted\") and timeseries.csv so far in {}/; to start "
+               "again, rerun with --overwrite\n", o.failure, outDir);
+  else
+    fmt::print(stderr, "error: {}; outputs so far in {}/\n", o.failure, outDir);
+}
+
 /// The summary of the whole run; a failure of the cycle averages turns the status to "failed".
 nlohmann::json finalSummary(const FlappingCase& c, const Plan& p, const Flow& f, const coupling::TimeSeries& ts,
                             Outcome& o, double wall, const output::FlowSnapshotWriter* vtk) {
@@ -608,7 +666,10 @@ RunResult runFlappingCase(const FlappingCase& c, const RunOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   for (const auto& w : caseWarnings(c)) fmt::print(stderr, "warning: {}: {}\n", c.sourcePath, w);
   Plan p = planRun(c, opt);  // every refusal happens here, before OUT is touched
-  RunDirectory dir(p.dir, opt.overwrite);
+  const CheckpointIdentity ckId = checkpointIdentity(c, p);
+  std::optional<FoundCheckpoint> resume;
+  if (!opt.restartDir.empty()) resume = findRestartCheckpoint(p.dir, ckId);  // reads only
+  RunDirectory dir(p.dir, opt.overwrite, resume.has_value());
   output::writeFileAtomically((dir / "case.toml").string(), c.resolvedToml());
   output::SnapshotSchedule schedule;
   auto vtk = makeSnapshotWriter(c, p, schedule);
@@ -625,22 +686,23 @@ RunResult runFlappingCase(const FlappingCase& c, const RunOptions& opt) {
       }
       f.advance();
     });
+  RunCheckpoints checkpoints(dir.path(), ckId, RunState{&driver, f.save, f.load, &snapshotDue, vtk.get()},
+                             checkpointSchedule(c, p), opt.quiet);
+  if (resume) checkpoints.load(*resume, p.T);  // then the same loop as from step 0
   StopSignalScope signals;
   auto publish = [&](Outcome o) {
     publishOutputs(dir.path(), driver.series(), finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get()));
   };
-  Outcome o = march(c, p, f, driver, opt, publish);
+  Outcome o = march(c, p, f, driver, opt, publish, checkpoints);
+  const long n = driver.stepsTaken();
+  if (o.status == "interrupted") o.checkpoint = checkpoints.writeOnStop(n, double(n) * p.s.dt_s);
   const nlohmann::json j = finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get());
   publishOutputs(dir.path(), driver.series(), j);
 
   RunResult res{o.status, 0, 0, 0, wallSince(t0), o.mlups, dir.path().string(), o.signal};
   if (o.status == "stopped") return res;  // a step budget (bench): no averages, nothing to report
   if (o.status != "finished") {
-    if (o.status == "interrupted")
-      fmt::print(stderr, "{}; summary.json (status \"interrupted\") and timeseries.csv so far in {}/; to start "
-                 "again, rerun with --overwrite\n", o.failure, res.outDir);
-    else
-      fmt::print(stderr, "error: {}; outputs so far in {}/\n", o.failure, res.outDir);
+    printEarlyEnd(c, o, res.outDir);
     return res;
   }
   res.meanLift_uN = j["mean_lift_uN"].get<double>();

@@ -10,6 +10,9 @@
 //                    "running" (republished at each finished period), then "finished",
 //                    "diverged", "interrupted" (SIGINT/SIGTERM) or "failed",
 //   vtk/             flow fields and wing surface (.pvd series) when asked for,
+//   checkpoint.bin   the last checkpoint (and checkpoint.prev.bin the one before) when
+//                    output.checkpoint_every_* asks for them, and on SIGINT/SIGTERM
+//                    (src/run/RunCheckpoint.hpp); RunOptions::restartDir continues from one,
 //   plots/           PNG plots (output/plot_run.py),
 // and prints the headline results. Every input check (file contents, inertia, tau, memory) runs
 // before the run directory is touched; the directory is locked while the run lives
@@ -25,6 +28,7 @@ struct RunOptions {
   std::string outDir;  ///< empty: runs/<case name>
   bool quiet = false;
   bool overwrite = false;  ///< replace another run's outputs in outDir (else refused)
+  std::string restartDir{};  ///< continue the run in this folder from its newest checkpoint
   int threads = 1;         ///< host threads (for the run-time estimate)
   /// > 0: stop after this many coupling steps, no cycle averages (status "stopped"; bench).
   long maxSteps = 0;
