@@ -187,8 +187,13 @@ Report cylindricalCouette(const Options& opt) {
   // interpolated bounce-back nearly cancels and the observed order rises to ~2.35 (printed
   // below for information in the full version)
   const double tau = 0.6, re = 4.0;
-  // steady when the velocity changes by less than tol * omega R1 over 200 steps
-  const double tol = prec == Precision::Double ? 1e-9 : 1e-6;  // float: round-off floor
+  // steady when the velocity changes by less than tol * omega R1 over 200 steps. The start
+  // from the exact profile leaves a transient of the size of the discretisation error that
+  // decays as exp(-t / T), T = gap^2 / (pi^2 nu) = 0.76 N^2 steps, so what remains when the
+  // change per 200 steps is tol is about tol T / 200: for the quick grids (N <= 32, T <= 4
+  // blocks) tol = 1e-7 leaves 4e-7 omega R1, three orders below their O(dx^2) L2 errors
+  // (1e-3 and more), i.e. a shift of the observed order below 1e-3
+  const double tol = prec == Precision::Double ? (opt.quick ? 1e-7 : 1e-9) : 1e-6;  // float: round-off floor
   auto orderOf = [](const CouetteGridResult& a, const CouetteGridResult& b) {
     return std::log(a.l2 / b.l2) / std::log(double(b.n) / a.n);
   };

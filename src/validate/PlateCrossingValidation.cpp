@@ -44,8 +44,9 @@ struct CrossingResult {
   int nx = 0, ny = 0, nz = 0, crossing = 0;
 };
 
+/// aheadCells: clear length ahead of the plate at the end of its travel (scale 1 cells).
 template <class T>
-CrossingResult translate(int scale, double yawDeg, kernels::CollisionKind coll) {
+CrossingResult translate(int scale, double yawDeg, int aheadCells, kernels::CollisionKind coll) {
   const double uLU = 0.05, uSI = 1.0, re = 20.0;
   const double dx = 1e-3 / scale, dt = uLU * dx / uSI;
   const double chord = 8e-3, span = 3 * chord;
@@ -54,8 +55,9 @@ CrossingResult translate(int scale, double yawDeg, kernels::CollisionKind coll) 
   frame.dx_m = dx;
   frame.dt_s = dt;
   const double yaw = yawDeg * kPi / 180.0;
-  // 64 cells wide: room for the turned case's sideways drift of 5 c sin(yaw); the same box for both
-  const int nx = 160 * scale, ny = 64 * scale, nz = 40 * scale;
+  // 64 cells wide: room for the turned case's sideways drift of 5 c sin(yaw); the same box for both;
+  // along x: 48 cells behind the start, 44 of travel, aheadCells ahead at the end
+  const int nx = (92 + aheadCells) * scale, ny = 64 * scale, nz = 40 * scale;
   frame.box = kernels::Box{nx, ny, nz};
   const std::vector<geometry::Point2> outline{
       {-span / 2, -chord / 2}, {span / 2, -chord / 2}, {span / 2, chord / 2}, {-span / 2, chord / 2}};
@@ -131,6 +133,11 @@ Report plateCrossing(const Options& opt) {
   r.caseName = "plate-crossing";
   const auto coll = kernels::collisionFromName(opt.collision);
   const std::vector<int> scales = opt.quick ? std::vector<int>{1} : std::vector<int>{1, 2};
+  // clearance ahead at the end: full 68 cells (8.5 c); quick 36 cells (4.5 c), the plate's
+  // clearance sideways (ny / 2 = 4 c): every check compares loads in one box (spikes and noise
+  // against their own mean, the two poses' C_L against each other), so the box's blockage
+  // drops out of them
+  const int ahead = opt.quick ? 36 : 68;
   constexpr double kGenericYawDeg = 20.0;
   r.lines.push_back("plate     c/dx   C_L      C_D      noise rms   spike(raw)   spike(crossing avg)");
   std::vector<CrossingResult> aligned, generic;
@@ -138,7 +145,7 @@ Report plateCrossing(const Options& opt) {
     for (const double yaw : {0.0, kGenericYawDeg}) {
       auto& list = yaw == 0.0 ? aligned : generic;
       list.push_back(withPrecision(precisionFromName(opt.precision),
-                                   [&](auto t) { return translate<decltype(t)>(s, yaw, coll); }));
+                                   [&](auto t) { return translate<decltype(t)>(s, yaw, ahead, coll); }));
       const auto& m = list.back();
       r.lines.push_back(fmt::format("{:<8}  {:4d}   {:6.3f}   {:6.3f}   {:8.4f}    {:8.3f}     {:8.4f}      ({}x{}x{}, {} steps, "
                                     "{} steps per plane crossing, {:.1f} MLUPS)",

@@ -40,8 +40,13 @@ struct RevolvingResult {
   int nx = 0, ny = 0, nz = 0;
 };
 
+/// Box clearances in mean chords: beyond the tip radially, and below O (3 above it).
+struct RevolvingBox {
+  double radialChords = 2.5, belowChords = 4.0;
+};
+
 template <class T>
-RevolvingResult revolve(double alphaDeg, int cellsPerChord, double re, double travelChords,
+RevolvingResult revolve(double alphaDeg, int cellsPerChord, double re, double travelChords, RevolvingBox boxChords,
                         kernels::CollisionKind coll) {
   const auto planform = geometry::Planform::named("eristalis");
   const auto props = planform.properties();
@@ -56,8 +61,8 @@ RevolvingResult revolve(double alphaDeg, int cellsPerChord, double re, double tr
   geometry::LatticeFrame frame;
   frame.dx_m = dx;
   frame.dt_s = dt;
-  const double halfXY = R + 2.5 * cbar;
-  const int nxy = int(std::ceil(2 * halfXY / dx)), nz = int(std::ceil(7 * cbar / dx));
+  const double halfXY = R + boxChords.radialChords * cbar;
+  const int nxy = int(std::ceil(2 * halfXY / dx)), nz = int(std::ceil((3 + boxChords.belowChords) * cbar / dx));
   frame.box = kernels::Box{nxy, nxy, nz};
   const Eigen::Vector3d O(nxy / 2.0 * dx + 0.31 * dx, nxy / 2.0 * dx - 0.17 * dx, 3 * cbar);
   const double tRamp = cbar / uSI;  // one chord of travel at r2
@@ -145,6 +150,11 @@ Report revolvingWing(const Options& opt) {
   r.caseName = "revolving-wing";
   const auto coll = kernels::collisionFromName(opt.collision);
   const int n = opt.quick ? 8 : 12;
+  // quick box: 2 c̄ beyond the tip and 3 c̄ below O. Every face is a zero-gradient outflow, so
+  // the box does not confine the flow as walls would; it only has to hold the tip vortex and
+  // the wake while the plate travels 5 chords, in which the downwash (a fraction of U) carries
+  // the wake 1-2 c̄ down
+  const RevolvingBox box = opt.quick ? RevolvingBox{2.0, 3.0} : RevolvingBox{};
   const std::vector<double> alphas = opt.quick ? std::vector<double>{45} : std::vector<double>{15, 30, 45, 60, 75};
   double worstSpike = 0, worstAc = 0, worstOff = 0;
   r.lines.push_back(
@@ -153,7 +163,7 @@ Report revolvingWing(const Options& opt) {
                   kOffAxisDeg));
   for (double a : alphas) {
     const auto m = withPrecision(precisionFromName(opt.precision),
-                                 [&](auto t) { return revolve<decltype(t)>(a, n, 150.0, 5.0, coll); });
+                                 [&](auto t) { return revolve<decltype(t)>(a, n, 150.0, 5.0, box, coll); });
     // the quick version (c̄ = 8 cells) is under-resolved: looser tolerance
     r.add(fmt::format("C_L@{:.0f}", a), m.cl, dickinsonCL(a), opt.quick ? 0.30 : 0.20);
     r.add(fmt::format("C_D@{:.0f}", a), m.cd, dickinsonCD(a), opt.quick ? 0.30 : 0.20);

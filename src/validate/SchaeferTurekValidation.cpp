@@ -16,7 +16,7 @@
 // bounce-back there). Forces by momentum exchange (src/flow/UniformBodyFlow.hpp), SI. The run starts from the
 // inflow profile everywhere and, after at least tMin D/U_mean, stops when the drag averaged over
 // windows of D/(2 U_mean) has changed by less than a set fraction in two successive windows (or
-// at a time limit); the result is the last window's mean. c_L is small, 0.15 % of c_D: it comes
+// at a time limit, reported as not steady); the result is the last window's mean. c_L is small, 0.15 % of c_D: it comes
 // from the cylinder sitting 0.005 m below the channel's mid-plane. A cylinder's lattice image
 // at a general sub-cell position carries a side force of its own of that size (measured c_L
 // 0.305 / 0.033 / 0.00025 at D = 6.1 / 8.05 / 14.6 cells, changing sign with the placement), so
@@ -53,13 +53,14 @@ struct ChannelResult {
   bool converged = false;
 };
 
-/// ny cells across H; uMaxLu: U_m in lattice units; tolerance: relative change of the
-/// window-mean drag that counts as steady; tMax: limit in units of D / U_mean.
+/// ny cells across H; length_m: channel length (the benchmark's kL_m, or shorter);
+/// uMaxLu: U_m in lattice units; tolerance: relative change of the window-mean drag that counts
+/// as steady; tMax: limit in units of D / U_mean.
 template <class T>
-ChannelResult channelCylinder(int ny, double uMaxLu, double tolerance, double tMin, double tMax,
+ChannelResult channelCylinder(int ny, double length_m, double uMaxLu, double tolerance, double tMin, double tMax,
                               kernels::CollisionKind coll) {
   const double dx = kH_m / ny, dt = uMaxLu * dx / kUm_mps;
-  const int nx = int(std::lround(kL_m / dx)), nz = ny;
+  const int nx = int(std::lround(length_m / dx)), nz = ny;
   const double tau = 3.0 * kNu_m2ps * dt / (dx * dx) + 0.5;
   geometry::LatticeFrame frame;
   frame.dx_m = dx;
@@ -155,13 +156,25 @@ Report schaeferTurek3d(const Options& opt) {
   const int ny = opt.quick ? 41 : 82;
   const double uMaxLu = 0.1;
   const double tolerance = opt.quick ? 1e-3 : 2e-4;
+  // shortest run: the start from the inflow profile leaves only the cylinder's own near wake to
+  // develop, an advective time of a few D/U_mean; the window test then decides (both versions
+  // assert that it did, "steady")
+  const double tMin = opt.quick ? 5.0 : 10.0;
+  // quick: the channel cut to 1.5 m, the outflow 10 D behind the cylinder instead of 20 D. At
+  // Re 20 the steady recirculation ends within 1 D behind the cylinder; further on the wake's
+  // velocity defect varies only over the channel's viscous length U_mean H^2 / nu (metres), so
+  // the zero-gradient outflow holds as well at 10 D as at 20 D and the cylinder's loads, set by
+  // the flow within a few D of it, keep the benchmark's reference values
+  const double length = opt.quick ? 1.5 : kL_m;
   const auto m = withPrecision(precisionFromName(opt.precision), [&](auto t) {
-    return channelCylinder<decltype(t)>(ny, uMaxLu, tolerance, 10.0, opt.quick ? 30.0 : 60.0, coll);
+    return channelCylinder<decltype(t)>(ny, length, uMaxLu, tolerance, tMin, opt.quick ? 30.0 : 60.0, coll);
   });
   const double cdTol = opt.quick ? 0.05 : 0.02;
   const double clAbsTol = opt.quick ? 0.003 : 0.002;
   r.add("C_D", m.cd, kRefCD, cdTol, fmt::format("D = {:.1f} cells", m.dCells));
   r.add("C_L", m.cl, kRefCL, clAbsTol / kRefCL, fmt::format("absolute tolerance {:.3g}", clAbsTol));
+  r.addMaximum("steady", m.converged ? 0.0 : 1.0, 0.5,
+               fmt::format("window-mean drag changed by less than {:.0e} twice in a row (0 = yes)", tolerance));
   r.lines.push_back(fmt::format("grid {}x{}x{} (dx = H/{}), D = {:.2f} cells, U_m = {:.3f} lattice (Ma {:.3f}), tau = {:.4f}",
                                 m.nx, m.ny, m.nz, m.ny, m.dCells, uMaxLu, uMaxLu * std::sqrt(3.0), m.tau));
   r.lines.push_back(fmt::format("{} steps ({:.2f} s simulated = {:.1f} D/U_mean), {}, window drift {:.2e} (stop below {:.1e}), "

@@ -33,6 +33,15 @@ geometry::LatticeFrame unitFrame(int nx, int ny, int nz) {
   return f;
 }
 
+/// The quick versions' run length in convective times D/U. At Re 20 the impulsively started
+/// sphere's drag settles on the advective time of its near wake (e-folding in about 2 D/U; the
+/// viscous time D^2/nu = Re D/U bounds only the far wake's diffusion, which the drag barely
+/// feels), so the mean over the last 20 % of 6 D/U is steady: asserted by the change of that
+/// mean from the 60-80 % window staying below kQuickDriftMax, a tenth of the 10 % tolerance
+/// against Clift (the offset left from the steady drag is about that change).
+constexpr double kQuickConvectiveTimes = 6;
+constexpr double kQuickDriftMax = 0.01;
+
 /// Clift-Grace-Weber standard drag correlation (VALIDATION.md B.4).
 double cliftDrag(double re) { return 24 / re * (1 + 0.1935 * std::pow(re, 0.6305)); }
 
@@ -195,10 +204,11 @@ Report sphereDragRefined(const Options& opt) {
   Report r;
   r.caseName = "sphere-drag --refined";
   const auto coll = kernels::collisionFromName(opt.collision);
-  // quick (test suite): Re 20 and no uniform fine run (its cost is counted, not spent)
+  // quick (test suite): Re 20 and no uniform fine run (its cost is counted, not spent), run for
+  // kQuickConvectiveTimes and checked steady (see sphereDrag)
   const double re = opt.quick ? 20 : 100, dFine = opt.quick ? 10 : 12, u = 0.05;
   const int lengthD = 10, widthD = 6;
-  const double ct = opt.quick ? 12 : 30;
+  const double ct = opt.quick ? kQuickConvectiveTimes : 30;
   std::int64_t updRef = 0;
   double wallRef = 0;
   const auto m = withPrecision(precisionFromName(opt.precision), [&](auto t) {
@@ -208,10 +218,12 @@ Report sphereDragRefined(const Options& opt) {
   const int nxF = int(std::lround(lengthD * dFine)), nyF = int(std::lround(widthD * dFine));
   const std::int64_t updFine = std::int64_t(nxF) * nyF * nyF * std::int64_t(ct * dFine / u);
   const std::string tag = fmt::format("C_D@Re{:.0f}", re);
-  if (opt.quick)
+  if (opt.quick) {
     r.add(tag, m.cd, clift, 0.10,
           fmt::format("refined: D = {:.0f} fine / {:.0f} coarse cells, blockage {:.2f} %, drift {:.1e}", dFine, dFine / 2,
                       100 * m.blockage, m.drift));
+    r.addMaximum("drift", std::abs(m.drift), kQuickDriftMax, "late-average C_D change, 60-80 % vs 80-100 % of the run");
+  }
   r.lines.push_back(fmt::format("refined: C_D={:.4f} (Clift {:.4f}), level 0 {}x{}x{}, {} coarse steps, {:.3g} cell updates, "
                                 "wall {:.1f} s, {:.1f} MLUPS", m.cd, clift, lengthD * int(dFine / 2), widthD * int(dFine / 2),
                                 widthD * int(dFine / 2), m.steps, double(updRef), wallRef, m.mlups));
@@ -262,10 +274,11 @@ Report sphereDrag(const Options& opt) {
     const double d = 10, re = 20;
     const int lengthD = 10, widthD = 6;
     const auto m = withPrecision(precisionFromName(opt.precision), [&](auto t) {
-      return sphereDrag<decltype(t)>(re, d, u, lengthD, widthD, 12, coll);
+      return sphereDrag<decltype(t)>(re, d, u, lengthD, widthD, kQuickConvectiveTimes, coll);
     });
     r.add("C_D@Re20", m.cd, cliftDrag(re), 0.10,
           fmt::format("D={:.0f} cells, blockage {:.2f} %, drift {:.1e}", d, 100 * m.blockage, m.drift));
+    r.addMaximum("drift", std::abs(m.drift), kQuickDriftMax, "late-average C_D change, 60-80 % vs 80-100 % of the run");
     r.lines.push_back(fmt::format("Re={:3.0f}: C_D={:.4f} (Clift {:.4f}), uniform grid {}x{}x{}, {} steps, tau={:.4f}, "
                                   "late-average drift {:.2e}, {:.1f} MLUPS",
                                   re, m.cd, cliftDrag(re), int(lengthD * d), int(widthD * d), int(widthD * d), m.steps,

@@ -102,7 +102,9 @@ void parabolicInletGivesPoiseuille() {
   CollisionParams<T> params;
   params.omega = T(1.0 / tau);
   const double nu = (tau - 0.5) / 3;
-  const int steps = int(4.0 * H * H / nu);  // several viscous times H^2/nu
+  // the channel's slowest shear mode decays as exp(-pi^2 nu t / H^2): after 1.5 H^2/nu it is
+  // down to e^-15 ~ 4e-7 of its start, far below the 0.1 % of U checked
+  const int steps = int(1.5 * H * H / nu);
   for (int s = 0; s < steps; ++s) lat.step(params);
   MacroFields<typename Exec::memory_space> m(b.cells(), false);
   computeMacro<T>(lat.space(), lat.state(), m, zero);

@@ -49,12 +49,13 @@ TEST(Cli, BadCaseFileExitsTwoWithKey) {
 
 TEST(Cli, ValidateWritesJson) {
   const fs::path d = tempDir("wingbeat_cli_json");
-  const auto r = runWingbeat("validate poiseuille --quick --json " + (d / "p.json").string());
+  // the cheapest case with an observed order (Validation.TaylorGreenQuick checks its physics)
+  const auto r = runWingbeat("validate taylor-green --quick --json " + (d / "p.json").string());
   EXPECT_EQ(r.code, 0) << r.out;
   std::ifstream in(d / "p.json");
   ASSERT_TRUE(in.good());
   const auto j = nlohmann::json::parse(in);
-  EXPECT_EQ(j.at("case"), "poiseuille");
+  EXPECT_EQ(j.at("case"), "taylor-green");
   EXPECT_TRUE(j.at("passed").get<bool>());
   EXPECT_TRUE(j.at("wall_s").is_number());
   EXPECT_TRUE(j.at("grid").is_object());

@@ -4,7 +4,7 @@
 // quasi-2-D, on R2 = 8, 16, 32 cells, against u_theta = A r + B/r. Tolerances (looser than
 // the full case, R2 = 16, 32, 64): observed L2 order between R2 = 16 and 32 within 25 % of 2
 // (full: 15 %), inner torque within 5 % of 4 pi mu B per unit length (full: 2 %), and the
-// finest grid steady (velocity change below 1e-9 omega R1 per 200 steps).
+// finest grid steady (velocity change below 1e-7 omega R1 per 200 steps; full: 1e-9).
 #include <gtest/gtest.h>
 #include "src/validate/Cases.hpp"
 

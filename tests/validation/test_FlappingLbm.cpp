@@ -27,6 +27,12 @@ using namespace wingbeat;
 
 namespace {
 
+/// Lattice speed of the peak tip speed (sets dt). Each check compares runs at the same lattice
+/// speed (mirrored, nested) or against a band 40x wide, so the compressibility error, O(Ma^2)
+/// = 3 u^2 (12 % at the tip at 0.2, a quarter of that at mid-span), cancels from the
+/// comparisons; it only sets the step count.
+constexpr double kPeakLatticeSpeed = 0.2;
+
 struct LiftRun {
   double lift_uN = 0;
   double updatesPerStep = 0;  ///< cell updates per (finest) time step
@@ -38,7 +44,7 @@ LiftRun meanLiftSecondHalf(bool mirrored, int levels = 1) {
   FlappingGridOptions o;
   o.cellsPerChord = 5;
   o.marginChords = 2.0;
-  o.maxLatticeSpeed = 0.1;
+  o.maxLatticeSpeed = kPeakLatticeSpeed;
   const double nu = 1.5e-5, rho = 1.2;
   std::shared_ptr<coupling::AerodynamicBackend> backend;
   std::function<void()> advance;

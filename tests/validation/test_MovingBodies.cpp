@@ -24,7 +24,9 @@ validate::Options quick(const char* precision = "double") {
 }  // namespace
 
 TEST(Validation, CouetteOffsetQuick) { expectPassed(validate::couetteOffset(quick())); }
-TEST(Validation, RotatingSphereQuick) { expectPassed(validate::rotatingSphere(quick())); }
+// float: the populations are stored as deviations from the weights, so the flow's O(u) = 4e-3
+// part keeps float's relative 1e-7 resolution, far inside the 3 % torque tolerance
+TEST(Validation, RotatingSphereQuick) { expectPassed(validate::rotatingSphere(quick("float"))); }
 TEST(Validation, RevolvingWingQuick) {
   // coefficients against the Dickinson fits, the spikes of the acoustically averaged lift and
   // the per-step spikes while the span is 5 deg or more from the lattice axes (a few percent);
