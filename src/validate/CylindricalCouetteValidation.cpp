@@ -182,7 +182,8 @@ Report cylindricalCouette(const Options& opt) {
   r.caseName = "cylindrical-couette";
   const auto coll = kernels::collisionFromName(opt.collision);
   const auto prec = precisionFromName(opt.precision);
-  const std::vector<int> grids = opt.quick ? std::vector<int>{8, 16, 32} : std::vector<int>{16, 32, 64};
+  // the checked order is the one between the two finest grids
+  const std::vector<int> grids = opt.quick ? std::vector<int>{16, 32} : std::vector<int>{16, 32, 64};
   // tau = 0.6: at tau near 0.8 the leading O(dx^2) error of the cumulant operator with linear
   // interpolated bounce-back nearly cancels and the observed order rises to ~2.35 (printed
   // below for information in the full version)
