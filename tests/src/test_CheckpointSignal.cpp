@@ -13,6 +13,7 @@
 #include <unistd.h>
 #include "src/run/Checkpoint.hpp"
 #include "tests/src/CliRun.hpp"
+#include "tests/src/SignalRun.hpp"
 
 namespace fs = std::filesystem;
 using namespace wingbeat::testing;
@@ -28,25 +29,7 @@ std::string qsCase(int periods) {
 /// Starts `wingbeat run`, sends SIGTERM half a second after it wrote case.toml (the step loop
 /// runs then: the quasi-steady set-up takes milliseconds); returns the exit code.
 int runAndStop(const fs::path& caseFile, const fs::path& out, std::string& log) {
-  const fs::path logFile = out.string() + ".log";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(logFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    execl(WINGBEAT_BINARY, WINGBEAT_BINARY, "--threads", "1", "run", caseFile.c_str(), "--out", out.c_str(), "--quiet",
-          (char*)nullptr);
-    _exit(127);
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  while (!fs::exists(out / "case.toml") && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20))
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
-  ::kill(pid, SIGTERM);
-  int st = 0;
-  waitpid(pid, &st, 0);
-  log = readAll(logFile);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -WTERMSIG(st);
+  return runAndSignal(caseFile, out, SIGTERM, "case.toml", std::chrono::milliseconds(500), log);
 }
 
 }  // namespace

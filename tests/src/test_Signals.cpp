@@ -11,6 +11,7 @@
 #include <thread>
 #include <unistd.h>
 #include "tests/src/CliRun.hpp"
+#include "tests/src/SignalRun.hpp"
 
 namespace fs = std::filesystem;
 using namespace wingbeat::testing;
@@ -19,24 +20,7 @@ namespace {
 
 /// Starts `wingbeat run`, waits for a published summary.json, sends `sig`; returns the exit code.
 int runAndStop(const fs::path& caseFile, const fs::path& out, int sig, std::string& log) {
-  const fs::path logFile = out.string() + ".log";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(logFile.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    execl(WINGBEAT_BINARY, WINGBEAT_BINARY, "--threads", "1", "run", caseFile.c_str(), "--out", out.c_str(), "--quiet",
-          (char*)nullptr);
-    _exit(127);
-  }
-  const auto t0 = std::chrono::steady_clock::now();
-  while (!fs::exists(out / "summary.json") && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20))
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ::kill(pid, sig);
-  int st = 0;
-  waitpid(pid, &st, 0);
-  log = readAll(logFile);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : -WTERMSIG(st);
+  return runAndSignal(caseFile, out, sig, "summary.json", std::chrono::milliseconds(0), log);
 }
 
 }  // namespace
