@@ -168,6 +168,8 @@ FlappingCase FlappingCase::read(CaseReader& r, const std::string& sourcePath) {
     throw CaseError(fmt::format("{}: lbm.sponge_chords = {} must be smaller than lbm.margin_chords = {}", r.name(),
                                 c.spongeChords, c.marginChords));
   c.spongeStrength = r.number("lbm.sponge_strength", 0.1, R{0.0, 1.0, true});
+  c.plateEdgeBlend_cells = r.number("lbm.plate_edge_blend_cells", 1.0, R{0.0, 3.0});
+  c.sweptSpreadSteps = int(r.integer("lbm.swept_spread_steps", 16, R{1, 64}));
   c.collision = r.string("lbm.collision", "cumulant", {"cumulant", "bgk"});
   c.precision = r.string("lbm.precision", "float", {"float", "double"});
 
@@ -257,6 +259,8 @@ std::string FlappingCase::resolvedToml() const {
   l.insert_or_assign("margin_chords", marginChords);
   l.insert_or_assign("sponge_chords", spongeChords);
   l.insert_or_assign("sponge_strength", spongeStrength);
+  l.insert_or_assign("plate_edge_blend_cells", plateEdgeBlend_cells);
+  l.insert_or_assign("swept_spread_steps", sweptSpreadSteps);
   l.insert_or_assign("collision", collision);
   l.insert_or_assign("precision", precision);
   auto& q = *root.insert_or_assign("quasi_steady", toml::table{}).first->second.as_table();

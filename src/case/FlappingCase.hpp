@@ -55,6 +55,8 @@ struct FlappingCase {
   int levelMarginCells = 6;  ///< margin of each level around the next finer one, its own cells
   std::string interface = "rescaled";  ///< coarse-fine coupling (kernels/refinement/InterfaceScheme.hpp)
   double maxLatticeSpeed = 0.1, marginChords = 2.5, spongeChords = 1.0, spongeStrength = 0.1;
+  double plateEdgeBlend_cells = 1.0;  ///< plate outline smearing width (src/flow/MovingBodies.hpp), cells
+  int sweptSpreadSteps = 16;          ///< steps the swept-node momentum is spread over
   std::string collision = "cumulant", precision = "float";
 
   // quasi-steady backend

@@ -29,9 +29,11 @@ class LbmWingBackend final : public coupling::AerodynamicBackend {
   }
   /// One uniform grid.
   LbmWingBackend(const geometry::Planform& planform, const geometry::LatticeFrame& frame, const kernels::FaceSet& faces,
-                 kernels::CollisionKind collision, double tau, double rho0_kgm3, const Eigen::Vector3d& rotationPoint_m)
+                 kernels::CollisionKind collision, double tau, double rho0_kgm3, const Eigen::Vector3d& rotationPoint_m,
+                 const PlateTreatment& plates = {})
       : LbmWingBackend(planform, rotationPoint_m, [&](BodySpec wing) {
-          return std::make_unique<Flow>(frame, faces, collision, tau, rho0_kgm3, std::vector<BodySpec>{std::move(wing)});
+          return std::make_unique<Flow>(frame, faces, collision, tau, rho0_kgm3, std::vector<BodySpec>{std::move(wing)},
+                                        plates);
         }) {}
 
   coupling::AeroLoads loads(double, const coupling::WingState& s) override {

@@ -9,9 +9,10 @@
 //      across the plate rebuilt on their new side;
 //   3. link-surface intersection on the device (geometry/FindLinks.hpp; the second node of a
 //      link wraps across faces that are periodic on both sides);
-//      Plate outlines are smeared over one cell (partial links, geometry/FindLinks.hpp), and
-//      the swept momentum is spread over kSweptSpreadSteps steps, so that neither an edge nor
-//      the plane passing a lattice layer makes the load jump;
+//      Plate outlines are smeared over PlateTreatment::edgeBlend_cells (partial links,
+//      geometry/FindLinks.hpp), and the swept momentum is spread over
+//      PlateTreatment::sweptSpreadSteps steps, so that neither an edge nor the plane passing a
+//      lattice layer makes the load jump;
 //   4. interpolated bounce-back values and momentum-exchange loads
 //      (kernels/boundary/InterpolatedBounceBack.hpp); scatter() writes them where the pull step reads.
 // Loads are returned in SI: force [N] and moment about the body's reference point x_O [N m]
@@ -44,7 +45,7 @@ struct BodyLoadsSI {
   double normalForce_N = 0;                                 ///< F . n (n = body x axis in the lattice frame)
   Eigen::Vector3d normalMoment_Nm = Eigen::Vector3d::Zero();  ///< moment of the normal part
   /// Part of force_N from covered, uncovered and swept-across nodes (spread over
-  /// MovingBodies::kSweptSpreadSteps steps).
+  /// PlateTreatment::sweptSpreadSteps steps).
   Eigen::Vector3d sweptForce_N = Eigen::Vector3d::Zero();
 };
 
@@ -52,6 +53,17 @@ struct BodySpec {
   geometry::Shape shape;
   /// Rigid motion (pose, V, omega, x_O) at time t [s], lattice frame, SI.
   std::function<geometry::RigidMotion(double t_s)> motion;
+};
+
+/// How plates meet the lattice (case keys lbm.plate_edge_blend_cells, lbm.swept_spread_steps).
+struct PlateTreatment {
+  /// Width in cells over which a plate's outline is smeared (geometry/FindLinks.hpp); 0: sharp.
+  double edgeBlend_cells = 1.0;
+  /// The momentum that covering, uncovering or sweeping across a node exchanges with the body
+  /// arrives in bursts (a whole layer of nodes at once when a plate or face is aligned with
+  /// the lattice); it is charged spread evenly over this many steps (same impulse, a lag of
+  /// (n - 1)/2 steps), its continuous counterpart being in the link sums. 1: not spread.
+  int sweptSpreadSteps = 16;
 };
 
 template <class T, class ExecSpace = Kokkos::DefaultExecutionSpace>
@@ -62,9 +74,12 @@ class MovingBodies {
 
   /// periodic[d]: both faces of axis d periodic (links' second nodes wrap there).
   MovingBodies(const geometry::LatticeFrame& frame, const std::array<bool, 3>& periodic, double rho0_kgm3,
-               std::vector<BodySpec> bodies, const ExecSpace& space = ExecSpace{})
-      : frame_(frame), space_(space), periodic_(periodic), rho0_(rho0_kgm3), bodies_(std::move(bodies)) {
+               std::vector<BodySpec> bodies, const ExecSpace& space = ExecSpace{}, const PlateTreatment& plates = {})
+      : frame_(frame), space_(space), periodic_(periodic), rho0_(rho0_kgm3), bodies_(std::move(bodies)),
+        plates_(plates) {
     if (bodies_.size() > std::size_t(kernels::kMaxBodies)) throw std::invalid_argument("too many bodies");
+    if (!(plates_.edgeBlend_cells >= 0) || plates_.sweptSpreadSteps < 1)
+      throw std::invalid_argument("MovingBodies: plate edge blend must be >= 0 and swept spreading >= 1 step");
     mask_ = Kokkos::View<std::uint8_t*, Mem>("wingbeat::solidMask", frame.box.cells());
     oldMask_ = Kokkos::View<std::uint8_t*, Mem>("wingbeat::solidMaskOld", frame.box.cells());
     bool anyPlate = false;
@@ -72,7 +87,7 @@ class MovingBodies {
     if (anyPlate) plateSide_ = Kokkos::View<std::uint8_t*, Mem>("wingbeat::plateSide", frame.box.cells());
     for (const auto& b : bodies_) {
       device_.push_back(b.shape.template toDevice<Mem>());
-      plateEdges_.push_back(geometry::makePlateEdgeGrid(device_.back(), kPlateEdgeBlendCells * frame.dx_m));
+      plateEdges_.push_back(geometry::makePlateEdgeGrid(device_.back(), plates_.edgeBlend_cells * frame.dx_m));
     }
     // initial solid cells (not charged to the body)
     for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -86,7 +101,7 @@ class MovingBodies {
     Kokkos::deep_copy(oldMask_, mask_);
     growLinks(1 << 14);
     loads_.resize(bodies_.size());
-    swept_.assign(bodies_.size() * kSweptSpreadSteps * 6, 0.0);
+    swept_.assign(bodies_.size() * plates_.sweptSpreadSteps * 6, 0.0);
   }
 
   const geometry::LatticeFrame& frame() const { return frame_; }
@@ -145,7 +160,7 @@ class MovingBodies {
       geometry::resetLinks(space_, links_);
       geometry::FindLinksOptions<Mem> opt;
       opt.solidMask = mask_;
-      opt.plateEdgeBlend_cells = kPlateEdgeBlendCells;
+      opt.plateEdgeBlend_cells = plates_.edgeBlend_cells;
       for (int d = 0; d < 3; ++d) opt.periodic[d] = periodic_[d];
       {
         kernels::PhaseScope timed(kernels::Phase::Links);
@@ -178,15 +193,6 @@ class MovingBodies {
       L.normalForce_N = bl[b].normalForce * fScale;
     }
   }
-
-  /// Plates: width in cells over which the outline is smeared (geometry/FindLinks.hpp).
-  static constexpr double kPlateEdgeBlendCells = 1.0;
-
-  /// The momentum that covering, uncovering or sweeping across a node exchanges with the body
-  /// arrives in bursts (a whole layer of nodes at once when a plate or face is aligned with
-  /// the lattice); it is charged spread evenly over this many steps (same impulse, a lag of
-  /// (n - 1)/2 steps), its continuous counterpart being in the link sums.
-  static constexpr int kSweptSpreadSteps = 16;
 
   /// The bounce-back values of the last prepare() into the source copy `a` of the pull step.
   void scatter(field_type& a) {
@@ -237,15 +243,16 @@ class MovingBodies {
     }
     return rv;
   }
-  /// Replaces this step's swept loads by their mean over the last kSweptSpreadSteps steps.
+  /// Replaces this step's swept loads by their mean over the last sweptSpreadSteps steps.
   void spreadSwept(double extra[][6]) {
-    const int slot = int(sweptStep_++ % kSweptSpreadSteps);
+    const int n = plates_.sweptSpreadSteps;
+    const int slot = int(sweptStep_++ % n);
     for (std::size_t b = 0; b < bodies_.size(); ++b)
       for (int d = 0; d < 6; ++d) {
-        swept_[(b * kSweptSpreadSteps + slot) * 6 + d] = extra[b][d];
+        swept_[(b * n + slot) * 6 + d] = extra[b][d];
         double m = 0;
-        for (int k = 0; k < kSweptSpreadSteps; ++k) m += swept_[(b * kSweptSpreadSteps + k) * 6 + d];
-        extra[b][d] = m / kSweptSpreadSteps;
+        for (int k = 0; k < n; ++k) m += swept_[(b * n + k) * 6 + d];
+        extra[b][d] = m / n;
       }
   }
   void growLinks(int capacity) {
@@ -268,6 +275,7 @@ class MovingBodies {
   std::array<bool, 3> periodic_;
   double rho0_;
   std::vector<BodySpec> bodies_;
+  PlateTreatment plates_;
   std::vector<geometry::DeviceShape<Mem>> device_;
   std::vector<geometry::PlateEdgeGrid<Mem>> plateEdges_;  ///< plates' outline edge lists (links)
   Kokkos::View<std::uint8_t*, Mem> mask_, oldMask_, plateSide_;

@@ -31,10 +31,10 @@ class NestedBodyFlow {
 
   /// origin0_m: position of level-0 cell (0,0,0)'s centre; dx0_m, dt0_s: level-0 spacing and step.
   NestedBodyFlow(const kernels::refinement::HierarchySpec& spec, const Eigen::Vector3d& origin0_m, double dx0_m,
-                    double dt0_s, double rho0_kgm3, std::vector<BodySpec> bodies)
+                    double dt0_s, double rho0_kgm3, std::vector<BodySpec> bodies, const PlateTreatment& plates = {})
       : h_(spec), origin0_(origin0_m), dx0_(dx0_m), dt0_(dt0_s),
         coupling_(finestFrame(h_, origin0_m, dx0_m, dt0_s), std::array<bool, 3>{false, false, false}, rho0_kgm3,
-                  inside(h_, finestFrame(h_, origin0_m, dx0_m, dt0_s), std::move(bodies)), h_.space()) {}
+                  inside(h_, finestFrame(h_, origin0_m, dx0_m, dt0_s), std::move(bodies)), h_.space(), plates) {}
   NestedBodyFlow(const NestedBodyFlow&) = delete;
   NestedBodyFlow& operator=(const NestedBodyFlow&) = delete;
 

@@ -22,9 +22,9 @@ class UniformBodyFlow {
   using Lattice = kernels::UniformLattice<T, ExecSpace>;
 
   UniformBodyFlow(const geometry::LatticeFrame& frame, const kernels::FaceSet& faces, kernels::CollisionKind collision,
-           double tau, double rho0_kgm3, std::vector<BodySpec> bodies)
+           double tau, double rho0_kgm3, std::vector<BodySpec> bodies, const PlateTreatment& plates = {})
       : frame_(frame), lat_(frame.box, faces, collision),
-        coupling_(frame, periodicAxes(faces), rho0_kgm3, std::move(bodies), lat_.space()) {
+        coupling_(frame, periodicAxes(faces), rho0_kgm3, std::move(bodies), lat_.space(), plates) {
     params_.omega = T(1.0 / tau);
   }
 

@@ -299,11 +299,14 @@ void printUniformGrid(const Plan& p, const nlohmann::json& j) {
              j["mach_tip"].get<double>(), g.sponge.cells);
 }
 
+/// The plate's edge smearing and swept-load spreading the case asks for.
+PlateTreatment plateTreatment(const FlappingCase& c) { return {c.plateEdgeBlend_cells, c.sweptSpreadSteps}; }
+
 template <class TT>
 void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWriter* vtk) {
   const auto& g = *p.uniform;
   auto b = std::make_shared<LbmWingBackend<TT>>(p.planform, g.frame, g.faces, kernels::collisionFromName(c.collision),
-                                                g.units.tau(), c.density_kgm3, g.rotationPoint_m);
+                                                g.units.tau(), c.density_kgm3, g.rotationPoint_m, plateTreatment(c));
   b->flow().setSponge(g.sponge);
   f.advance = [b] { b->advance(); };
   bindCheckpoint(f, b);
@@ -335,7 +338,8 @@ void setupNested(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWr
   using FlowT = NestedBodyFlow<TT>;
   const auto& g = *p.nested;
   auto b = std::make_shared<LbmWingBackend<TT, FlowT>>(p.planform, g.rotationPoint_m, [&](BodySpec wing) {
-    return std::make_unique<FlowT>(g.spec, g.origin0_m, g.dx0_m, g.dt0_s, c.density_kgm3, std::vector<BodySpec>{wing});
+    return std::make_unique<FlowT>(g.spec, g.origin0_m, g.dx0_m, g.dt0_s, c.density_kgm3, std::vector<BodySpec>{wing},
+                                   plateTreatment(c));
   });
   f.advance = [b] { b->advance(); };
   bindCheckpoint(f, b);

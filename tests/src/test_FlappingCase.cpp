@@ -86,4 +86,17 @@ TEST(FlappingCase, BadInputsNameTheKey) {
                 .find("equal length"),
             std::string::npos);
   EXPECT_NE(errorOf(kMinimal + "[case]\n").find("syntax"), std::string::npos);
+  EXPECT_NE(errorOf(kMinimal + "[lbm]\nplate_edge_blend_cells = 4\n").find("lbm.plate_edge_blend_cells"),
+            std::string::npos);
+  EXPECT_NE(errorOf(kMinimal + "[lbm]\nswept_spread_steps = 0\n").find("lbm.swept_spread_steps"), std::string::npos);
+}
+
+TEST(FlappingCase, PlateTreatmentKeysRoundTrip) {
+  const auto d = readText(kMinimal);
+  EXPECT_EQ(d.plateEdgeBlend_cells, 1.0);  // the documented defaults
+  EXPECT_EQ(d.sweptSpreadSteps, 16);
+  const auto c = readText(kMinimal + "[lbm]\nplate_edge_blend_cells = 0\nswept_spread_steps = 1\n");
+  const auto again = readText(c.resolvedToml());
+  EXPECT_EQ(again.plateEdgeBlend_cells, 0.0);
+  EXPECT_EQ(again.sweptSpreadSteps, 1);
 }

@@ -15,7 +15,7 @@
 //  - a sphere translating with its fluid, double, 40 steps: the link part of the force
 //    (force - swept part) vanishes to round-off (links come in entry/exit pairs on every
 //    lattice line, their values odd in c_i); the swept part is the momentum rho0 V of the net
-//    count of covered minus uncovered nodes, spread over MovingBodies::kSweptSpreadSteps steps:
+//    count of covered minus uncovered nodes, spread over PlateTreatment::sweptSpreadSteps steps:
 //    (N_k - N_(k-S)) V / S with N_k the solid nodes at step k (1e-12); the fluid stays uniform.
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
@@ -119,7 +119,7 @@ void comovingSphereLinkForceVanishes() {
   UniformBodyFlow<double, Exec> flow(boxFrame(), kernels::FaceSet{}, kernels::CollisionKind::Bgk, kTau, kRho0,
                                      {translating(sphere(), centred(0, 0, 0), V)});
   flow.initialiseUniform(V);
-  constexpr int S = MovingBodies<double, Exec>::kSweptSpreadSteps;
+  constexpr int S = PlateTreatment{}.sweptSpreadSteps;
   std::vector<int> solid;
   int changes = 0;
   for (int k = 0; k < 40; ++k) {
