@@ -19,6 +19,7 @@
 #include "src/cli/Converge.hpp"
 #include "src/cli/PlotCommand.hpp"
 #include "src/cli/Sweep.hpp"
+#include "src/cli/SweepCluster.hpp"
 #include "src/validate/Cases.hpp"
 
 namespace {
@@ -118,6 +119,8 @@ int main(int argc, char** argv) {
   sweep->add_option("--jobs", sopt.jobs, "cases run at a time (default: [sweep] jobs, else 1)")->check(CLI::Range(1, 1024));
   sweep->add_option("--out", sopt.outDir, "sweep directory (default sweep_<case name>)");
   sweep->add_flag("--no-plot", sweepNoPlot, "skip the sweep plots");
+  wingbeat::cli::SweepClusterOptions sweepCluster;
+  wingbeat::cli::addSweepClusterOptions(*sweep, sweepCluster);
 
   // converge: a ladder of one key through the sweep, observed order, Richardson, GCI
   auto* conv = app.add_subcommand("converge", "convergence study over a ladder of one key (convergence.csv/json + plots)");
@@ -172,6 +175,8 @@ int main(int argc, char** argv) {
       return rep.passed() ? 0 : 1;
     }
     if (*plot) return wingbeat::cli::plotRun(plotDir, plotCompare);
+    if (*sweep && wingbeat::cli::wantsClusterMode(sweepCluster))
+      return wingbeat::cli::sweepClusterCommand(sopt, sweepCluster, threads, !sweepNoPlot);
     if (*sweep) return wingbeat::cli::sweepCommand(sopt, threads, !sweepNoPlot);
     if (*conv) return wingbeat::cli::convergeCommand(copt, threads, !convNoPlot);
     if (*bench) {

@@ -74,7 +74,34 @@ struct SweepResult {
   std::vector<std::string> keys;
   std::vector<SweepRow> rows;
   int ran = 0, skipped = 0, failed = 0;
+  int missing = 0;  ///< rows with status "missing" (`--collect`: not finished, or inputs changed)
 };
+
+/// A planned sweep: the merged settings, the cases (product order) and their generated case
+/// files, the sweep folder; nothing is written yet.
+struct SweepPlan {
+  std::vector<Setting> settings;
+  std::vector<SweepCase> cases;
+  std::vector<std::string> texts;          ///< case.toml text per case
+  std::vector<std::string> keysNotInBase;  ///< swept keys the base case does not have
+  std::filesystem::path outDir;
+  std::string caseName;  ///< case.name (or the file stem), as a safe folder name
+  int jobs = 1;
+};
+
+/// Reads the base case and the settings, builds every case file and checks each with
+/// opt.checkCase (a refusal names the case). Throws std::invalid_argument / CaseError.
+SweepPlan planSweep(const SweepOptions& opt);
+/// A result with one row per planned case (status empty) and csvPath = outDir/sweep.csv.
+SweepResult emptyResult(const SweepPlan& plan);
+/// True when the member in `dir` finished and ran the case file `text` (its sweep_input.toml).
+bool memberUpToDate(const std::filesystem::path& dir, const std::string& text);
+/// Marks up-to-date members finished and skipped; deletes any other existing member folder and
+/// writes case.toml and sweep_input.toml for it. Returns the indices of the members to run.
+std::vector<std::size_t> prepareCaseDirs(const SweepPlan& plan, SweepResult& res, std::ostream& log);
+/// Reads summary.json of the "finished" rows (unreadable: "failed"), counts the rows and writes
+/// res.csvPath.
+void tabulate(SweepResult& res);
 
 /// Cases run at a time: opt.jobs, else the [sweep] table's jobs, else 1.
 int effectiveJobs(const SweepOptions& opt);
