@@ -65,7 +65,8 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 PKGS=(build-essential cmake git pkg-config ca-certificates dpkg-dev xz-utils
       libgtest-dev libgmock-dev
       libeigen3-dev libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-      libvtk9-dev python3-vtk9 python3-matplotlib python3-numpy xvfb xauth)
+      libvtk9-dev python3-vtk9 python3-matplotlib python3-numpy xvfb xauth
+      libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${PKGS[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -4,6 +4,7 @@
 # owns (flow/, case/, run/, validate/, cli/, bench/; see README "Layout").
 file(GLOB_RECURSE WINGBEAT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM WINGBEAT_CORE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+list(FILTER WINGBEAT_CORE_SOURCES EXCLUDE REGEX "/parallel/mpi/")  # MPI only: src/parallel/CMakeLists.txt
 add_library(wingbeat_core STATIC ${WINGBEAT_CORE_SOURCES})
 # the plot command finds output/plot_*.py in the source tree through WINGBEAT_SOURCE_DIR
 set_source_files_properties(cli/PlotCommand.cpp PROPERTIES COMPILE_DEFINITIONS WINGBEAT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -15,3 +16,5 @@ target_link_libraries(wingbeat_core PUBLIC wingbeat_kernels wingbeat_geometry wi
 add_executable(wingbeat main.cpp)
 target_link_libraries(wingbeat PRIVATE wingbeat_core CLI11::CLI11)
 set_target_properties(wingbeat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_subdirectory(parallel)

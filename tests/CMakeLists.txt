@@ -28,3 +28,7 @@ file(GLOB WINGBEAT_VALIDATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 if(WINGBEAT_VALIDATION_TESTS)
   wingbeat_test_suite(wingbeat_validation_tests validation ${WINGBEAT_VALIDATION_TESTS})
 endif()
+
+if(WINGBEAT_MPI)
+  add_subdirectory(parallel)
+endif()

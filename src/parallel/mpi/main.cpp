@@ -1,0 +1,93 @@
+// wingbeat_mpi: the MPI-decomposed lattice (src/parallel/mpi/), run under mpirun.
+//   mpirun -np P wingbeat_mpi [--threads T] taylor-green [--n N | --nx --ny --nz] [--steps S]
+//          [--precision float|double] [--collision cumulant|bgk] [--verify] [--json FILE]
+// verify: gathered populations vs one process, exit 1 unless bit-identical; otherwise a bench
+// (MLUPS, halo bytes and exchange time per step). Output from rank 0 only. Exit 2 for bad
+// input (also more ranks than z planes), on every rank.
+#include <mpi.h>
+#include <CLI/CLI.hpp>
+#include <Kokkos_Core.hpp>
+#include <fmt/format.h>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include "src/parallel/mpi/MpiTaylorGreen.hpp"
+
+namespace {
+
+void writeJson(const std::string& path, const wingbeat::parallel::MpiTaylorGreenOptions& o,
+               const wingbeat::parallel::MpiTaylorGreenReport& r) {
+  nlohmann::json j{{"nx", o.nx}, {"ny", o.ny}, {"nz", o.nz}, {"steps", o.steps}, {"precision", o.precision},
+                   {"collision", o.collision}, {"ranks", r.ranks}, {"threads", r.threads}, {"mlups", r.mlups},
+                   {"wall_s", r.wall_s}, {"halo_bytes_per_step", r.haloBytesPerStep},
+                   {"exchange_s_per_step", r.exchange_s}, {"wait_s_per_step", r.wait_s}};
+  if (r.verified) j.update({{"compared", r.compared}, {"mismatches", r.mismatches}});
+  std::ofstream(path) << j.dump(2) << "\n";
+}
+
+int runTaylorGreen(const wingbeat::parallel::MpiTaylorGreenOptions& o, const std::string& json, int rank) {
+  const auto r = wingbeat::parallel::runMpiTaylorGreen(MPI_COMM_WORLD, o);
+  if (rank != 0) return 0;
+  std::cout << wingbeat::parallel::reportText(o, r) << std::flush;
+  if (!json.empty()) writeJson(json, o, r);
+  return r.verified && r.mismatches != 0 ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0, rc = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  CLI::App app{"wingbeat_mpi: the MPI-decomposed lattice"};
+  app.require_subcommand(1);
+  int threads = -1, n = 0;
+  app.add_option("--threads", threads, "host threads per rank (default: OMP_NUM_THREADS)")->check(CLI::PositiveNumber);
+  auto* tg = app.add_subcommand("taylor-green", "periodic 3D Taylor-Green box in z slabs: --verify or bench");
+  wingbeat::parallel::MpiTaylorGreenOptions o;
+  std::string json;
+  tg->add_option("--n", n, "cells per side (sets nx, ny, nz)")->check(CLI::Range(1, 2048));
+  tg->add_option("--nx", o.nx, "cells along x")->check(CLI::Range(1, 2048));
+  tg->add_option("--ny", o.ny, "cells along y")->check(CLI::Range(1, 2048));
+  tg->add_option("--nz", o.nz, "cells along z, the split axis")->check(CLI::Range(1, 2048));
+  tg->add_option("--steps", o.steps, "time steps")->check(CLI::Range(1, 1000000));
+  tg->add_option("--precision", o.precision)->check(CLI::IsMember({"float", "double"}));
+  tg->add_option("--collision", o.collision)->check(CLI::IsMember({"cumulant", "bgk"}));
+  tg->add_flag("--verify", o.verify, "compare with one process, bit for bit");
+  tg->add_option("--json", json, "also write the result as JSON (rank 0)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    rc = rank == 0 ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);
+    MPI_Finalize();
+    return rc == 0 ? 0 : 2;
+  }
+  if (n > 0) o.nx = o.ny = o.nz = n;
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  try {
+    (void)wingbeat::parallel::costBalancedSlabs(wingbeat::parallel::uniformPlaneCost(o.nz, o.nx, o.ny), ranks);
+  } catch (const std::invalid_argument& e) {  // refused before Kokkos starts its threads
+    if (rank == 0) std::cerr << "error: " << e.what() << "\n";
+    MPI_Finalize();
+    return 2;
+  }
+  setenv("OMP_PROC_BIND", "false", 0);  // as `wingbeat`: no binding unless asked for
+  Kokkos::InitArguments args;
+  args.num_threads = threads;
+  Kokkos::initialize(args);
+  try {
+    rc = runTaylorGreen(o, json, rank);
+  } catch (const std::invalid_argument& e) {
+    if (rank == 0) std::cerr << "error: " << e.what() << "\n";
+    rc = 2;
+  } catch (const std::exception& e) {
+    std::cerr << fmt::format("error (rank {}): {}\n", rank, e.what());
+    rc = 1;
+  }
+  Kokkos::finalize();
+  MPI_Finalize();
+  return rc;
+}

@@ -1,0 +1,57 @@
+// Tests: kernels/parallel/HaloPack.hpp — the crossing set of a z face is the 9 directions with
+// c_z = sign; pack copies exactly those populations of one plane, in direction-major order;
+// unpack writes them into another plane and leaves every other population and plane alone.
+#include <gtest/gtest.h>
+#include <Kokkos_Core.hpp>
+#include <set>
+#include "kernels/parallel/HaloPack.hpp"
+
+using namespace wingbeat::kernels;
+
+TEST(HaloPack, CrossingDirectionsOfEachFace) {
+  for (int sign : {-1, 1}) {
+    const auto z = ZCrossing::of(sign);
+    std::set<int> dirs(z.dir, z.dir + 9);
+    EXPECT_EQ(dirs.size(), 9u);
+    for (int n : dirs) EXPECT_EQ(D3Q27::cz(n), sign) << n;
+  }
+}
+
+TEST(HaloPack, PackThenUnpackMovesOnlyTheCrossingPopulations) {
+  using Exec = Kokkos::DefaultExecutionSpace;
+  using Mem = Exec::memory_space;
+  const Box b{5, 3, 4};
+  const int plane = b.nx * b.ny;
+  PdfField<double, Mem> src("src", b), dst("dst", b);
+  auto h = Kokkos::create_mirror_view(src.storage);
+  for (std::size_t i = 0; i < h.extent(0); ++i) h(i) = 1.0 + double(i);  // every value distinct
+  Kokkos::deep_copy(src.storage, h);
+  Kokkos::deep_copy(dst.storage, -1.0);
+  Kokkos::View<double*, Mem> buf("buf", haloLength(b));
+  ASSERT_EQ(buf.extent(0), std::size_t(9 * plane));
+  for (int sign : {-1, 1}) {
+    const int from = sign > 0 ? 2 : 1, to = sign > 0 ? 0 : 3;
+    packHalo<double>(Exec{}, src, from, sign, buf);
+    unpackHalo<double>(Exec{}, dst, to, sign, buf);
+  }
+  Kokkos::fence();
+  auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, src.storage);
+  auto d = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, dst.storage);
+  auto at = [&](const auto& v, int cell, int n) { return v(PdfField<double, Mem>::guard + n * src.stride + cell); };
+  int bad = 0;
+  for (int z = 0; z < b.nz; ++z)
+    for (int c = 0; c < plane; ++c)
+      for (int n = 0; n < 27; ++n) {
+        const int cz = D3Q27::cz(n);
+        double want = -1.0;
+        if (z == 0 && cz == 1) want = at(s, c + plane * 2, n);
+        if (z == 3 && cz == -1) want = at(s, c + plane * 1, n);
+        bad += at(d, c + plane * z, n) != want;
+      }
+  EXPECT_EQ(bad, 0);
+  // direction-major buffer: entry k plane + c is direction dir[k] of cell c (last pack: sign +1)
+  auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, buf);
+  const auto up = ZCrossing::of(1);
+  for (int k = 0; k < 9; ++k)
+    for (int c = 0; c < plane; ++c) ASSERT_EQ(hb(k * plane + c), at(s, c + plane * 2, up.dir[k]));
+}

@@ -1,0 +1,28 @@
+# tests/parallel/: the MPI decomposition under mpirun, ctest label `mpi` (WINGBEAT_MPI only).
+# Each run is wingbeat_mpi on a small periodic Taylor-Green box: --verify gathers the slabs and
+# exits 1 unless every population is bit-identical to the single-process lattice after the same
+# steps (1 rank; 2 ranks on 9 planes: 5 + 4; 3 ranks on 8 planes: 3 + 2 + 3; 3 ranks on 4
+# planes: 1 + 2 + 1, slabs without interior rows, BGK in double); too many ranks are refused.
+# Open MPI: --oversubscribe (more ranks than cores) and --bind-to none (threads of one rank
+# not pinned to one core); as root it also needs OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM).
+execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE _wb_mpi_version ERROR_QUIET)
+set(_wb_mpi_flags "")
+if(_wb_mpi_version MATCHES "Open MPI|OpenRTE")
+  set(_wb_mpi_flags --oversubscribe --bind-to none)
+endif()
+
+function(wingbeat_mpi_test name np)
+  add_test(NAME ${name}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${_wb_mpi_flags} ${MPIEXEC_PREFLAGS}
+                   $<TARGET_FILE:wingbeat_mpi> ${MPIEXEC_POSTFLAGS} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS mpi TIMEOUT 60
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endfunction()
+
+set(_tg taylor-green --nx 20 --ny 12 --steps 6 --verify)
+wingbeat_mpi_test(mpi.TaylorGreenOneRankBitIdentical 1 ${_tg} --nz 9)
+wingbeat_mpi_test(mpi.TaylorGreenTwoRanksBitIdentical 2 ${_tg} --nz 9)
+wingbeat_mpi_test(mpi.TaylorGreenThreeRanksUnevenBitIdentical 3 ${_tg} --nz 8)
+wingbeat_mpi_test(mpi.TaylorGreenThinSlabsBitIdentical 3 ${_tg} --nz 4 --precision double --collision bgk)
+wingbeat_mpi_test(mpi.TooManyRanksRefused 3 taylor-green --nx 8 --ny 8 --nz 2)
+set_tests_properties(mpi.TooManyRanksRefused PROPERTIES PASS_REGULAR_EXPRESSION "error: 3 ranks for a block of 2 planes.*at most 2 ranks")
