@@ -3,9 +3,11 @@
 // below (z = 0) and one above (z = nz - 1) its own planes. A cell of the first own plane pulls
 // from the ghost plane below only the 9 populations with c_z = +1, one of the last own plane
 // from the ghost plane above only the 9 with c_z = -1; so a face exchange moves 9 populations
-// per face cell: pack copies those 9 planes of a slab's own boundary plane into a contiguous
-// buffer (direction-major, cell index x + nx y fastest), unpack copies a received buffer into
-// a ghost plane. Buffer length: 9 nx ny values. No communication here (that is the caller's,
+// per face cell. Pack copies, in one kernel, the populations that leave through both faces
+// (c_z = -1 of the first own plane, c_z = +1 of the last) into one buffer, per face
+// direction-major with the cell index x + nx y fastest; unpack writes a received buffer into
+// the two ghost planes. Buffer length: 2 x 9 nx ny values. One kernel per direction of
+// transfer keeps the thread synchronisations per step at two. No communication here (that is the caller's,
 // src/parallel/mpi/). Units: lattice. Test: tests/kernels/test_HaloPack.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
@@ -34,51 +36,59 @@ KOKKOS_INLINE_FUNCTION std::int64_t haloLength(const Box& b) {
   return std::int64_t(kHaloDirections) * b.nx * b.ny;
 }
 
-template <class T, class MemSpace>
-struct HaloPackPlane {
+/// Two planes of a slab and their crossing directions: entries [0, L) of a face buffer belong
+/// to plane zLow with directions `low`, entries [L, 2L) to plane zHigh with `high`
+/// (L = haloLength of the box).
+struct HaloFaces {
+  int zLow = 0, zHigh = 0;
+  ZCrossing low, high;
+};
+
+template <class T, class MemSpace, bool Pack>
+struct HaloCopyPlanes {
   typename PdfField<T, MemSpace>::view_type f;
   Kokkos::View<T*, MemSpace> buffer;
-  ZCrossing dirs;
-  std::int64_t plane = 0, offset = 0;  ///< cells per plane; first cell of the plane
+  HaloFaces faces;
+  std::int64_t plane = 0;  ///< cells per plane
   KOKKOS_INLINE_FUNCTION void operator()(std::int64_t i) const {
-    const int k = int(i / plane);
-    buffer(i) = f(offset + i % plane, dirs.dir[k]);
+    const std::int64_t half = kHaloDirections * plane;
+    const bool high = i >= half;
+    const std::int64_t j = high ? i - half : i;
+    const int k = int(j / plane);
+    const std::int64_t cell = plane * (high ? faces.zHigh : faces.zLow) + j % plane;
+    const int n = high ? faces.high.dir[k] : faces.low.dir[k];
+    if constexpr (Pack) buffer(i) = f(cell, n);
+    else f(cell, n) = buffer(i);
   }
 };
 
-template <class T, class MemSpace>
-struct HaloUnpackPlane {
-  typename PdfField<T, MemSpace>::view_type f;
-  Kokkos::View<const T*, MemSpace> buffer;
-  ZCrossing dirs;
-  std::int64_t plane = 0, offset = 0;
-  KOKKOS_INLINE_FUNCTION void operator()(std::int64_t i) const {
-    const int k = int(i / plane);
-    f(offset + i % plane, dirs.dir[k]) = buffer(i);
-  }
-};
+/// Values in the buffer of both faces of a box.
+KOKKOS_INLINE_FUNCTION std::int64_t haloFacesLength(const Box& b) { return 2 * haloLength(b); }
 
-/// Copies the populations with c_z = sign of plane z of `pdf` into `buffer` (haloLength values).
+/// Packs the c_z = -1 populations of plane zLow and the c_z = +1 ones of plane zHigh of `pdf`
+/// into `buffer` (haloFacesLength values: the lower face's, then the upper face's), one kernel.
 /// Does not fence.
 template <class T, class ExecSpace>
-void packHalo(const ExecSpace& space, const PdfField<T, typename ExecSpace::memory_space>& pdf, int z, int sign,
-              const Kokkos::View<T*, typename ExecSpace::memory_space>& buffer) {
-  const std::int64_t plane = std::int64_t(pdf.box.nx) * pdf.box.ny;
-  HaloPackPlane<T, typename ExecSpace::memory_space> k{pdf.f, buffer, ZCrossing::of(sign), plane, plane * z};
-  Kokkos::parallel_for("wingbeat::HaloPack", Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<std::int64_t>>(
-                                                  space, 0, haloLength(pdf.box)),
-                       k);
+void packHaloFaces(const ExecSpace& space, const PdfField<T, typename ExecSpace::memory_space>& pdf, int zLow,
+                   int zHigh, const Kokkos::View<T*, typename ExecSpace::memory_space>& buffer) {
+  const HaloFaces faces{zLow, zHigh, ZCrossing::of(-1), ZCrossing::of(+1)};
+  HaloCopyPlanes<T, typename ExecSpace::memory_space, true> k{pdf.f, buffer, faces,
+                                                              std::int64_t(pdf.box.nx) * pdf.box.ny};
+  Kokkos::parallel_for("wingbeat::HaloPack",
+                       Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<std::int64_t>>(space, 0, haloFacesLength(pdf.box)), k);
 }
 
-/// Writes `buffer` (from packHalo with the same sign) into plane z of `pdf`. Does not fence.
+/// Writes a received buffer into the ghost planes: its first half (the lower neighbour's c_z = +1
+/// populations) into plane zLow, its second half (the upper neighbour's c_z = -1 ones) into plane
+/// zHigh. Does not fence.
 template <class T, class ExecSpace>
-void unpackHalo(const ExecSpace& space, PdfField<T, typename ExecSpace::memory_space>& pdf, int z, int sign,
-                const Kokkos::View<const T*, typename ExecSpace::memory_space>& buffer) {
-  const std::int64_t plane = std::int64_t(pdf.box.nx) * pdf.box.ny;
-  HaloUnpackPlane<T, typename ExecSpace::memory_space> k{pdf.f, buffer, ZCrossing::of(sign), plane, plane * z};
-  Kokkos::parallel_for("wingbeat::HaloUnpack", Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<std::int64_t>>(
-                                                    space, 0, haloLength(pdf.box)),
-                       k);
+void unpackHaloFaces(const ExecSpace& space, PdfField<T, typename ExecSpace::memory_space>& pdf, int zLow, int zHigh,
+                     const Kokkos::View<T*, typename ExecSpace::memory_space>& buffer) {
+  const HaloFaces faces{zLow, zHigh, ZCrossing::of(+1), ZCrossing::of(-1)};
+  HaloCopyPlanes<T, typename ExecSpace::memory_space, false> k{pdf.f, buffer, faces,
+                                                               std::int64_t(pdf.box.nx) * pdf.box.ny};
+  Kokkos::parallel_for("wingbeat::HaloUnpack",
+                       Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<std::int64_t>>(space, 0, haloFacesLength(pdf.box)), k);
 }
 
 }  // namespace wingbeat::kernels

@@ -1,9 +1,11 @@
 // Tests: kernels/parallel/HaloPack.hpp — the crossing set of a z face is the 9 directions with
-// c_z = sign; pack copies exactly those populations of one plane, in direction-major order;
-// unpack writes them into another plane and leaves every other population and plane alone.
+// c_z = sign; pack copies exactly the leaving populations of the two own boundary planes, per
+// face direction-major; after the halves are swapped (what a periodic exchange with oneself
+// does), unpack writes them into the two ghost planes and leaves every other population alone.
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 #include <set>
+#include <utility>
 #include "kernels/parallel/HaloPack.hpp"
 
 using namespace wingbeat::kernels;
@@ -27,13 +29,16 @@ TEST(HaloPack, PackThenUnpackMovesOnlyTheCrossingPopulations) {
   for (std::size_t i = 0; i < h.extent(0); ++i) h(i) = 1.0 + double(i);  // every value distinct
   Kokkos::deep_copy(src.storage, h);
   Kokkos::deep_copy(dst.storage, -1.0);
-  Kokkos::View<double*, Mem> buf("buf", haloLength(b));
-  ASSERT_EQ(buf.extent(0), std::size_t(9 * plane));
-  for (int sign : {-1, 1}) {
-    const int from = sign > 0 ? 2 : 1, to = sign > 0 ? 0 : 3;
-    packHalo<double>(Exec{}, src, from, sign, buf);
-    unpackHalo<double>(Exec{}, dst, to, sign, buf);
-  }
+  const std::int64_t face = haloLength(b);
+  Kokkos::View<double*, Mem> buf("buf", haloFacesLength(b)), swapped("swapped", haloFacesLength(b));
+  ASSERT_EQ(buf.extent(0), std::size_t(2 * 9 * plane));
+  packHaloFaces<double>(Exec{}, src, 1, 2, buf);  // own planes 1 and 2, ghosts 0 and 3
+  Kokkos::fence();
+  Kokkos::deep_copy(Kokkos::subview(swapped, std::make_pair(std::int64_t(0), face)),
+                    Kokkos::subview(buf, std::make_pair(face, 2 * face)));
+  Kokkos::deep_copy(Kokkos::subview(swapped, std::make_pair(face, 2 * face)),
+                    Kokkos::subview(buf, std::make_pair(std::int64_t(0), face)));
+  unpackHaloFaces<double>(Exec{}, dst, 0, 3, swapped);
   Kokkos::fence();
   auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, src.storage);
   auto d = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, dst.storage);
@@ -49,9 +54,12 @@ TEST(HaloPack, PackThenUnpackMovesOnlyTheCrossingPopulations) {
         bad += at(d, c + plane * z, n) != want;
       }
   EXPECT_EQ(bad, 0);
-  // direction-major buffer: entry k plane + c is direction dir[k] of cell c (last pack: sign +1)
+  // direction-major faces: entry k plane + c is direction dir[k] of cell c, lower face first
   auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, buf);
-  const auto up = ZCrossing::of(1);
+  const auto down = ZCrossing::of(-1), up = ZCrossing::of(1);
   for (int k = 0; k < 9; ++k)
-    for (int c = 0; c < plane; ++c) ASSERT_EQ(hb(k * plane + c), at(s, c + plane * 2, up.dir[k]));
+    for (int c = 0; c < plane; ++c) {
+      ASSERT_EQ(hb(k * plane + c), at(s, c + plane * 1, down.dir[k]));
+      ASSERT_EQ(hb(face + k * plane + c), at(s, c + plane * 2, up.dir[k]));
+    }
 }

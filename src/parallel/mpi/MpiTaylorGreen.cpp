@@ -111,12 +111,15 @@ void bench(MPI_Comm comm, SlabLattice<T, Exec>& lat, const kernels::CollisionPar
   const double t0 = MPI_Wtime();
   for (int s = 0; s < o.steps; ++s) lat.step(p);
   const double wall = MPI_Wtime() - t0;
-  const double mine[3] = {wall, lat.times().exchange() / o.steps, lat.times().wait / o.steps};
-  double slowest[3];
-  MPI_Allreduce(mine, slowest, 3, MPI_DOUBLE, MPI_MAX, comm);
+  const SlabTimes& t = lat.times();
+  const double mine[8] = {wall, t.exchange(), t.wait, t.pack, t.interior, t.unpack, t.boundary, 0.0};
+  double slowest[8];
+  MPI_Allreduce(mine, slowest, 8, MPI_DOUBLE, MPI_MAX, comm);
   r.wall_s = slowest[0];
-  r.exchange_s = slowest[1];
-  r.wait_s = slowest[2];
+  r.exchange_s = slowest[1] / o.steps;
+  r.wait_s = slowest[2] / o.steps;
+  r.phases = {slowest[3] / o.steps, slowest[4] / o.steps, slowest[2] / o.steps, slowest[5] / o.steps,
+              slowest[6] / o.steps, 1};
   r.mlups = double(r.cells) * o.steps / r.wall_s / 1e6;
 }
 
@@ -165,8 +168,12 @@ std::string reportText(const MpiTaylorGreenOptions& o, const MpiTaylorGreenRepor
     return s + fmt::format("  after {} steps vs one process: {} of {} populations differ (max |diff| {:.3g}){}\n",
                            o.steps, r.mismatches, r.compared, r.maxAbsDiff,
                            r.mismatches == 0 ? ": bit-identical" : "");
-  return s + fmt::format("  {} steps: {:.3f} s, {:.1f} MLUPS; exchange {:.3f} ms per step (exposed wait {:.3f} ms)\n",
-                         o.steps, r.wall_s, r.mlups, 1e3 * r.exchange_s, 1e3 * r.wait_s);
+  const auto& ph = r.phases;
+  return s + fmt::format("  {} steps: {:.3f} s, {:.1f} MLUPS; exchange {:.3f} ms per step (exposed wait {:.3f} ms)\n"
+                         "  per step (slowest rank): pack {:.3f} ms, interior {:.3f} ms, wait {:.3f} ms, unpack "
+                         "{:.3f} ms, boundary planes {:.3f} ms\n",
+                         o.steps, r.wall_s, r.mlups, 1e3 * r.exchange_s, 1e3 * r.wait_s, 1e3 * ph.pack,
+                         1e3 * ph.interior, 1e3 * ph.wait, 1e3 * ph.unpack, 1e3 * ph.boundary);
 }
 
 }  // namespace wingbeat::parallel

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 #include "src/parallel/SlabSplit.hpp"
+#include "src/parallel/mpi/SlabTimes.hpp"
 
 namespace wingbeat::parallel {
 
@@ -35,6 +36,7 @@ struct MpiTaylorGreenReport {
   double wall_s = 0, mlups = 0;
   std::int64_t haloBytesPerStep = 0;  ///< sent by all ranks together per step
   double exchange_s = 0, wait_s = 0;  ///< per step, slowest rank
+  SlabTimes phases;                   ///< per step, slowest rank in each phase
   bool verified = false;
   std::int64_t compared = 0, mismatches = 0;  ///< populations compared, not bit-identical
   double maxAbsDiff = 0;

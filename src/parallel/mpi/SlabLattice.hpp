@@ -5,7 +5,8 @@
 // same collision, same per-cell arithmetic, so the populations are bit-identical to one
 // process). One step:
 //   1. pack the c_z = -1 populations of the first own plane and the c_z = +1 ones of the last
-//      (kernels/parallel/HaloPack.hpp), start the non-blocking exchange (HaloExchange.hpp);
+//      (kernels/parallel/HaloPack.hpp, one kernel), start the non-blocking exchange
+//      (HaloExchange.hpp);
 //   2. update the interior rows (own planes 2 .. planes - 1), which read no ghost;
 //   3. wait, unpack into the ghost planes, update the two boundary planes; swap the copies.
 // The row split needs the host row kernel; device spaces update every cell after the unpack
@@ -25,16 +26,9 @@
 #include "kernels/stream/StreamCollide.hpp"
 #include "src/parallel/SlabSplit.hpp"
 #include "src/parallel/mpi/HaloExchange.hpp"
+#include "src/parallel/mpi/SlabTimes.hpp"
 
 namespace wingbeat::parallel {
-
-/// Accumulated wall time of the phases of SlabLattice::step, seconds.
-struct SlabTimes {
-  double pack = 0, interior = 0, wait = 0, unpack = 0, boundary = 0;
-  long steps = 0;
-  /// Time the step spends on the exchange outside the overlapped interior update.
-  double exchange() const { return pack + wait + unpack; }
-};
 
 template <class T, class ExecSpace = Kokkos::DefaultExecutionSpace>
 class SlabLattice {
@@ -53,8 +47,10 @@ class SlabLattice {
     interiorRows_ = rowsOfPlanes(2, slab_.planes - 1);
     boundaryRows_ = rowsOfPlanes(1, 1);
     if (slab_.planes > 1) boundaryRows_ = concat(boundaryRows_, slab_.planes);
-    for (auto* b : {&sendLo_, &sendHi_, &recvLo_, &recvHi_}) *b = Buffer("wingbeat::halo", kernels::haloLength(local_));
-    for (int k = 0; k < 4; ++k) host_[k] = Kokkos::create_mirror_view(*buffers()[k]);
+    send_ = Buffer("wingbeat::haloSend", kernels::haloFacesLength(local_));
+    recv_ = Buffer("wingbeat::haloRecv", kernels::haloFacesLength(local_));
+    sendHost_ = Kokkos::create_mirror_view(send_);
+    recvHost_ = Kokkos::create_mirror_view(recv_);
   }
 
   const kernels::Box& globalBox() const { return global_; }
@@ -103,8 +99,6 @@ class SlabLattice {
     acc += std::chrono::duration<double>(now - t).count();
     t = now;
   }
-  std::array<Buffer*, 4> buffers() { return {&sendLo_, &sendHi_, &recvLo_, &recvHi_}; }
-
   /// Rows y + ny z of local planes z0 .. z1 (empty when z1 < z0).
   RowView rowsOfPlanes(int z0, int z1) const {
     std::vector<int> rows;
@@ -126,20 +120,19 @@ class SlabLattice {
     return v;
   }
 
+  /// Packs both faces and posts the exchange: send = [to lower | to upper], recv = [from
+  /// lower | from upper].
   void beginExchange() {
-    kernels::packHalo<T>(space_, a_, 1, -1, sendLo_);
-    kernels::packHalo<T>(space_, a_, slab_.planes, +1, sendHi_);
+    kernels::packHaloFaces<T>(space_, a_, 1, slab_.planes, send_);
     space_.fence();
-    Kokkos::deep_copy(host_[0], sendLo_);
-    Kokkos::deep_copy(host_[1], sendHi_);
-    exchange_.begin(host_[0].data(), host_[1].data(), host_[2].data(), host_[3].data(),
-                    int(kernels::haloLength(local_)), mpiType<T>());
+    Kokkos::deep_copy(sendHost_, send_);
+    const std::int64_t face = kernels::haloLength(local_);
+    exchange_.begin(sendHost_.data(), sendHost_.data() + face, recvHost_.data(), recvHost_.data() + face, int(face),
+                    mpiType<T>());
   }
   void unpackGhosts() {
-    Kokkos::deep_copy(recvLo_, host_[2]);
-    Kokkos::deep_copy(recvHi_, host_[3]);
-    kernels::unpackHalo<T>(space_, a_, 0, +1, recvLo_);
-    kernels::unpackHalo<T>(space_, a_, slab_.planes + 1, -1, recvHi_);
+    Kokkos::deep_copy(recv_, recvHost_);
+    kernels::unpackHaloFaces<T>(space_, a_, 0, slab_.planes + 1, recv_);
   }
   /// The bulk kernel on the local rows `rows` (host row kernel only; none when empty).
   void update(const kernels::CollisionParams<T>& p, const RowView& rows) {
@@ -163,8 +156,8 @@ class SlabLattice {
   ExecSpace space_{};
   field_type a_, b_;
   RowView interiorRows_, boundaryRows_;
-  Buffer sendLo_, sendHi_, recvLo_, recvHi_;
-  std::array<typename Buffer::HostMirror, 4> host_;
+  Buffer send_, recv_;
+  typename Buffer::HostMirror sendHost_, recvHost_;
   HaloExchange exchange_;
   SlabTimes times_;
 };
