@@ -1,8 +1,12 @@
 // wingbeat_mpi: the MPI-decomposed lattice (src/parallel/mpi/), run under mpirun.
 //   mpirun -np P wingbeat_mpi [--threads T] taylor-green [--n N | --nx --ny --nz] [--steps S]
 //          [--precision float|double] [--collision cumulant|bgk] [--verify] [--json FILE]
+//   wingbeat_mpi projection --rank-mlups R [--bandwidth GBs] [--latency us] [--strong N]...
+//          [--weak N] [--csv FILE]
 // verify: gathered populations vs one process, exit 1 unless bit-identical; otherwise a bench
-// (MLUPS, halo bytes and exchange time per step). Output from rank 0 only. Exit 2 for bad
+// (MLUPS, halo bytes and exchange time per step). projection: the scaling model of
+// src/parallel/ScalingProjection.hpp (strong: N^3 boxes, weak: N^3 per rank; 1..64 ranks, slab
+// and block), a table labelled as a projection. Output from rank 0 only. Exit 2 for bad
 // input (also more ranks than z planes), on every rank.
 #include <mpi.h>
 #include <CLI/CLI.hpp>
@@ -13,6 +17,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <vector>
+#include "src/parallel/ScalingProjection.hpp"
 #include "src/parallel/mpi/MpiTaylorGreen.hpp"
 
 namespace {
@@ -33,6 +39,42 @@ int runTaylorGreen(const wingbeat::parallel::MpiTaylorGreenOptions& o, const std
   std::cout << wingbeat::parallel::reportText(o, r) << std::flush;
   if (!json.empty()) writeJson(json, o, r);
   return r.verified && r.mismatches != 0 ? 1 : 0;
+}
+
+struct ProjectionOptions {
+  wingbeat::parallel::ProjectionAssumptions a;
+  std::vector<int> strong{227, 512};
+  int weak = 128;
+  std::string csv;
+};
+
+void addProjectionOptions(CLI::App& p, ProjectionOptions& o) {
+  p.add_option("--rank-mlups", o.a.rankMlups, "measured bulk rate of one rank (MLUPS)")->required()->check(CLI::PositiveNumber);
+  p.add_option("--bandwidth", o.a.bandwidth_GBs, "network bandwidth per rank and direction, GB/s (default 12.5)")
+      ->check(CLI::PositiveNumber);
+  p.add_option("--latency", o.a.latency_us, "latency per message, us (default 2)")->check(CLI::NonNegativeNumber);
+  p.add_option("--value-bytes", o.a.valueBytes, "bytes per population: 4 float, 8 double")->check(CLI::IsMember({4, 8}));
+  p.add_option("--strong", o.strong, "strong scaling of N^3 boxes (default 227 512)")->check(CLI::Range(8, 100000));
+  p.add_option("--weak", o.weak, "weak scaling with N^3 cells per rank (default 128)")->check(CLI::Range(8, 100000));
+  p.add_option("--csv", o.csv, "also write the rows as CSV");
+}
+
+int runProjection(ProjectionOptions o) {
+  using namespace wingbeat::parallel;
+  o.a.bytesPerCellMoved = 2 * 27 * o.a.valueBytes;
+  const std::vector<int> ranks{1, 2, 4, 8, 16, 32, 64};
+  std::vector<ProjectionRow> rows;
+  for (auto d : {Decomposition::Slab, Decomposition::Block}) {
+    for (int n : o.strong) {
+      const auto r = projectStrong(o.a, {n, n, n}, ranks, d, fmt::format("strong {}^3", n));
+      rows.insert(rows.end(), r.begin(), r.end());
+    }
+    const auto w = projectWeak(o.a, {o.weak, o.weak, o.weak}, ranks, d, fmt::format("weak {}^3 per rank", o.weak));
+    rows.insert(rows.end(), w.begin(), w.end());
+  }
+  std::cout << projectionTable(o.a, rows);
+  if (!o.csv.empty()) std::ofstream(o.csv) << projectionCsv(o.a, rows);
+  return 0;
 }
 
 }  // namespace
@@ -57,12 +99,20 @@ int main(int argc, char** argv) {
   tg->add_option("--collision", o.collision)->check(CLI::IsMember({"cumulant", "bgk"}));
   tg->add_flag("--verify", o.verify, "compare with one process, bit for bit");
   tg->add_option("--json", json, "also write the result as JSON (rank 0)");
+  auto* proj = app.add_subcommand("projection", "PROJECTED strong/weak scaling from a measured rank rate (a model)");
+  ProjectionOptions po;
+  addProjectionOptions(*proj, po);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     rc = rank == 0 ? app.exit(e) : (e.get_exit_code() == 0 ? 0 : 2);
     MPI_Finalize();
     return rc == 0 ? 0 : 2;
+  }
+  if (*proj) {
+    rc = rank == 0 ? runProjection(po) : 0;
+    MPI_Finalize();
+    return rc;
   }
   if (n > 0) o.nx = o.ny = o.nz = n;
   int ranks = 1;
