@@ -5,6 +5,10 @@
 # planes: 1 + 2 + 1, slabs without interior rows, BGK in double); too many ranks are refused.
 # Open MPI: --oversubscribe (more ranks than cores) and --bind-to none (threads of one rank
 # not pinned to one core); as root it also needs OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM).
+if(NOT MPIEXEC_EXECUTABLE)
+  message(STATUS "wingbeat: no mpiexec/mpirun found (Debian: openmpi-bin); the mpi tests are left out")
+  return()
+endif()
 execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE _wb_mpi_version ERROR_QUIET)
 set(_wb_mpi_flags "")
 if(_wb_mpi_version MATCHES "Open MPI|OpenRTE")
