@@ -25,6 +25,11 @@ void HaloExchange::begin(const void* toLower, const void* toUpper, void* fromLow
   check(MPI_Isend(toLower, count, type, lower_, kTagDown, comm_, &req_[3]), "MPI_Isend to the lower slab");
 }
 
+void HaloExchange::progress() {
+  int done = 0;
+  check(MPI_Testall(int(req_.size()), req_.data(), &done, MPI_STATUSES_IGNORE), "MPI_Testall of the halo exchange");
+}
+
 void HaloExchange::finish() {
   check(MPI_Waitall(int(req_.size()), req_.data(), MPI_STATUSES_IGNORE), "MPI_Waitall of the halo exchange");
 }

@@ -27,6 +27,8 @@ class HaloExchange {
   /// values each. The buffers must stay untouched until finish().
   void begin(const void* toLower, const void* toUpper, void* fromLower, void* fromUpper, int count,
              MPI_Datatype type);
+  /// Lets MPI progress the transfers (MPI_Testall) without waiting.
+  void progress();
   /// Waits for the four transfers; throws std::runtime_error on an MPI error.
   void finish();
 

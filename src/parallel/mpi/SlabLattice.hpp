@@ -7,7 +7,8 @@
 //   1. pack the c_z = -1 populations of the first own plane and the c_z = +1 ones of the last
 //      (kernels/parallel/HaloPack.hpp, one kernel), start the non-blocking exchange
 //      (HaloExchange.hpp);
-//   2. update the interior rows (own planes 2 .. planes - 1), which read no ghost;
+//   2. update the interior rows (own planes 2 .. planes - 1), which read no ghost, in a few
+//      chunks with an MPI_Testall between them so the transfer progresses meanwhile;
 //   3. wait, unpack into the ghost planes, update the two boundary planes; swap the copies.
 // The row split needs the host row kernel; device spaces update every cell after the unpack
 // (no overlap). Halo volume per rank and step: 2 x 9 nx ny values sent, as many received.
@@ -16,6 +17,7 @@
 #include <mpi.h>
 #include <Kokkos_Core.hpp>
 #include <array>
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <type_traits>
@@ -44,7 +46,12 @@ class SlabLattice {
       : global_(global), collision_(collision), rank_(rankOf(comm)), slab_(slabs.at(std::size_t(rank_))),
         local_{global.nx, global.ny, slab_.planes + 2}, a_("wingbeat::slabA", local_), b_("wingbeat::slabB", local_),
         exchange_(comm, (rank_ + int(slabs.size()) - 1) % int(slabs.size()), (rank_ + 1) % int(slabs.size())) {
-    interiorRows_ = rowsOfPlanes(2, slab_.planes - 1);
+    // the interior in chunks of planes, the exchange progressed between them
+    const int inner = std::max(0, slab_.planes - 2), chunks = std::min(kInteriorChunks, std::max(1, inner));
+    for (int k = 0; k < chunks; ++k) {
+      const int z0 = 2 + inner * k / chunks, z1 = 1 + inner * (k + 1) / chunks;
+      interiorRows_.push_back(rowsOfPlanes(z0, z1));
+    }
     boundaryRows_ = rowsOfPlanes(1, 1);
     if (slab_.planes > 1) boundaryRows_ = concat(boundaryRows_, slab_.planes);
     send_ = Buffer("wingbeat::haloSend", kernels::haloFacesLength(local_));
@@ -68,7 +75,11 @@ class SlabLattice {
     auto t = clock::now();
     beginExchange();
     lap(t, times_.pack);
-    if constexpr (kRowSplit) update(p, interiorRows_);
+    if constexpr (kRowSplit)
+      for (const auto& rows : interiorRows_) {
+        update(p, rows);
+        exchange_.progress();
+      }
     lap(t, times_.interior);
     exchange_.finish();
     lap(t, times_.wait);
@@ -83,6 +94,9 @@ class SlabLattice {
 
  private:
   using clock = std::chrono::steady_clock;
+  /// Interior updates between which MPI may progress the exchange: Open MPI moves a large
+  /// (rendezvous) message only inside MPI calls.
+  static constexpr int kInteriorChunks = 4;
 #if defined(WINGBEAT_HAVE_HOST_PACKS)
   static constexpr bool kRowSplit = std::is_same_v<mem_space, Kokkos::HostSpace>;
 #else
@@ -155,7 +169,8 @@ class SlabLattice {
   kernels::Box local_;
   ExecSpace space_{};
   field_type a_, b_;
-  RowView interiorRows_, boundaryRows_;
+  std::vector<RowView> interiorRows_;
+  RowView boundaryRows_;
   Buffer send_, recv_;
   typename Buffer::HostMirror sendHost_, recvHost_;
   HaloExchange exchange_;
