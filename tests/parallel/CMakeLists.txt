@@ -4,7 +4,9 @@
 # steps (1 rank; 2 ranks on 9 planes: 5 + 4; 3 ranks on 8 planes: 3 + 2 + 3; 3 ranks on 4
 # planes: 1 + 2 + 1, slabs without interior rows, BGK in double); too many ranks are refused.
 # Open MPI: --oversubscribe (more ranks than cores) and --bind-to none (threads of one rank
-# not pinned to one core); as root it also needs OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM).
+# not pinned to one core); as root it also needs OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM). Shared-memory
+# transfers use copy-in/copy-out (vader single_copy_mechanism none): containers often forbid the
+# cross-process memory access (CMA, ptrace scope) that the default needs.
 if(NOT MPIEXEC_EXECUTABLE)
   message(STATUS "wingbeat: no mpiexec/mpirun found (Debian: openmpi-bin); the mpi tests are left out")
   return()
@@ -20,7 +22,7 @@ function(wingbeat_mpi_test name np)
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${_wb_mpi_flags} ${MPIEXEC_PREFLAGS}
                    $<TARGET_FILE:wingbeat_mpi> ${MPIEXEC_POSTFLAGS} ${ARGN})
   set_tests_properties(${name} PROPERTIES LABELS mpi TIMEOUT 60
-                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 endfunction()
 
 set(_tg taylor-green --nx 20 --ny 12 --steps 6 --verify)
