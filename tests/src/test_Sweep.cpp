@@ -38,29 +38,7 @@ void writeFile(const fs::path& p, const std::string& text) {
   out << text;
 }
 
-// CSV rows as maps from header name to field (no quoted fields in these tests).
-std::vector<std::map<std::string, std::string>> readCsv(const fs::path& p) {
-  std::ifstream in(p);
-  std::string line;
-  std::vector<std::string> head;
-  std::vector<std::map<std::string, std::string>> rows;
-  auto split = [](const std::string& l) {
-    std::vector<std::string> f;
-    std::stringstream ss(l);
-    std::string x;
-    while (std::getline(ss, x, ',')) f.push_back(x);
-    if (!l.empty() && l.back() == ',') f.push_back("");
-    return f;
-  };
-  if (std::getline(in, line)) head = split(line);
-  while (std::getline(in, line)) {
-    const auto f = split(line);
-    std::map<std::string, std::string> r;
-    for (std::size_t k = 0; k < head.size() && k < f.size(); ++k) r[head[k]] = f[k];
-    rows.push_back(r);
-  }
-  return rows;
-}
+std::vector<std::map<std::string, std::string>> readCsv(const fs::path& p) { return wingbeat::test_support::readCsvRows(p); }
 
 const char* kBase = R"(# base case for the sweep tests
 [case]

@@ -39,24 +39,10 @@ int shell(const std::string& cmd) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-// CSV rows keyed by the dir column, each a map from header to field (no quoted fields here).
+// CSV rows keyed by the dir column.
 std::map<std::string, std::map<std::string, std::string>> csvByDir(const fs::path& p) {
-  const auto ls = lines(slurp(p));
   std::map<std::string, std::map<std::string, std::string>> rows;
-  if (ls.empty()) return rows;
-  auto split = [](const std::string& l) {
-    std::vector<std::string> f;
-    std::stringstream ss(l);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    return f;
-  };
-  const auto head = split(ls[0]);
-  for (std::size_t i = 1; i < ls.size(); ++i) {
-    const auto f = split(ls[i]);
-    std::map<std::string, std::string> r;
-    for (std::size_t k = 0; k < head.size() && k < f.size(); ++k) r[head[k]] = f[k];
-    rows[r["dir"]] = r;
-  }
+  for (auto& r : wingbeat::test_support::readCsvRows(p)) rows[r["dir"]] = r;
   return rows;
 }
 
