@@ -60,7 +60,7 @@ std::string checkThreads(const std::string& s) {
 void checkTaylorGreenMemory(const wingbeat::TaylorGreenCase& c, const std::string& path) {
   wingbeat::MemoryEstimate m;
   const double cells = double(c.cells) * c.cells * c.thicknessCells;
-  wingbeat::addLatticeLevel(m, "", cells, c.precision == "double" ? 8 : 4);
+  wingbeat::addLatticeLevel(m, "", cells, c.precision == wingbeat::Precision::Double ? 8 : 4);
   wingbeat::refuseBeyondAvailable(m, wingbeat::availableMemoryBytes(), path,
                                   "fewer domain.cells or domain.thickness_cells reduce it");
 }

@@ -29,8 +29,9 @@ FlappingCase readCase(const CaseBenchOptions& o) {
   auto reader = CaseReader::fromString(cli::toTomlText(t), o.casePath);
   auto c = FlappingCase::read(reader, o.casePath);
   reader.finish();
-  if (c.backend != "lbm") throw std::invalid_argument("bench --case: " + o.casePath + " has backend = " + c.backend +
-                                                      "; the benchmark needs backend = \"lbm\"");
+  if (c.backend != Backend::Lbm)
+    throw std::invalid_argument("bench --case: " + o.casePath + " has backend = " + caseName(c.backend) +
+                                "; the benchmark needs backend = \"lbm\"");
   return c;
 }
 
@@ -63,14 +64,14 @@ CaseBenchResult caseBench(const CaseBenchOptions& o) {
   b.cellUpdatesPerStep = b.grid.contains("cell_updates_per_finest_step")
                              ? b.grid["cell_updates_per_finest_step"].get<double>()
                              : b.grid["cell_count"].get<double>();
-  b.collision = c.collision;
-  b.precision = c.precision;
+  b.collision = caseName(c.collision);
+  b.precision = caseName(c.precision);
   b.threads = Kokkos::DefaultExecutionSpace::concurrency();
   LatticeBenchOptions lo;
   lo.n = o.bulkN;
   lo.steps = o.bulkSteps;
-  lo.precision = precisionFromName(c.precision);
-  lo.collision = kernels::collisionFromName(c.collision);
+  lo.precision = c.precision;
+  lo.collision = c.collision;
   b.bulkMlups = latticeBench(lo).mlups;
   b.shareOfBulk = b.bulkMlups > 0 ? b.mlups / b.bulkMlups : 0;
   return b;

@@ -8,25 +8,28 @@
 #pragma once
 #include <string>
 #include <vector>
+#include "src/case/CaseChoices.hpp"
 #include "src/case/CaseReader.hpp"
 
 namespace wingbeat {
 
-/// One prescribed angle history: "sine" (A sin(2 pi f t + beta) + mean), "cosine" (A cos(...)),
-/// "fourier" (mean + sum a_k cos(2 pi k f t) + b_k sin(2 pi k f t)), "csv" (sampled, smoothed).
+/// One prescribed angle history: sine (A sin(2 pi f t + beta) + mean), cosine (A cos(...)),
+/// fourier (mean + sum a_k cos(2 pi k f t) + b_k sin(2 pi k f t)), csv (sampled, smoothed).
 struct AngleSpec {
-  std::string type;
+  AngleForm type = AngleForm::Sine;
   double amplitude_deg = 0, phase_deg = 0, mean_deg = 0;
   std::vector<double> cos_deg, sin_deg;
-  std::string csvPath, csvUnit = "deg", smoothing = "fourier";
+  std::string csvPath;
+  coupling::AngleUnit csvUnit = coupling::AngleUnit::Degrees;
+  CsvSmoothing smoothing = CsvSmoothing::Fourier;
   int harmonics = 8;
   double cutoff_Hz = 1000;
 };
 
 struct FlappingCase {
   std::string sourcePath, name;
-  std::string backend = "lbm";     ///< "lbm" | "quasi-steady"
-  std::string mode = "passive";    ///< "passive" | "active" | "vacuum"
+  Backend backend = Backend::Lbm;
+  coupling::PitchMode mode = coupling::PitchMode::Passive;
   int periods = 4;
   int averageFirst = 0, averageLast = 0;  ///< periods averaged (1-based, inclusive)
 
@@ -41,25 +44,27 @@ struct FlappingCase {
   double thetaInitial_deg = 54.85, thetaRateInitial_deg_s = 0;
   double rampPeriods = 0;
 
-  std::string hingeType = "linear";  ///< "linear" | "flexure" | "table" | "periodic"
+  HingeType hingeType = HingeType::Linear;
   double kh_Nm_rad = 2.352e-6;
   double flexureE_Pa = 0, flexureWidth_m = 0, flexureThickness_m = 0, flexureLength_m = 0;
   std::vector<double> tableTheta_deg, tableMoment_Nm;
   double periodicEpsilon = 0, periodicPhase_deg = 0;
 
-  std::string scheme = "heun-frozen";
+  coupling::PitchScheme scheme = coupling::PitchScheme::HeunFrozen;
 
   // LBM backend
   int cellsPerChord = 8;     ///< on the finest level
   int levels = 1;            ///< nested grid levels (1: one uniform grid)
   int levelMarginCells = 6;  ///< margin of each level around the next finer one, its own cells
-  std::string interface = "rescaled";  ///< coarse-fine coupling (kernels/refinement/InterfaceScheme.hpp)
+  kernels::refinement::InterfaceScheme interface = kernels::refinement::InterfaceScheme::Rescaled;  ///< coarse-fine coupling
   double maxLatticeSpeed = 0.1, marginChords = 2.5, spongeChords = 1.0, spongeStrength = 0.1;
-  std::string collision = "cumulant", precision = "float";
+  kernels::CollisionKind collision = kernels::CollisionKind::Cumulant;
+  Precision precision = Precision::Float;
 
   // quasi-steady backend
   int stepsPerPeriod = 2000, strips = 200;
-  std::string forceModel = "normal-force", normalForm = "projection";
+  coupling::TranslationalForceModel forceModel = coupling::TranslationalForceModel::NormalForce;
+  coupling::NormalCoefficientForm normalForm = coupling::NormalCoefficientForm::Projection;
   std::vector<double> clFit{0.225, 1.58, 2.13, 7.20}, cdFit{1.92, 1.55, 2.04, 9.82};
   double copSlope = 0.82, copOffset = 0.05, rotationalDragCoefficient = 0;  ///< 0: C_N(90 deg)
   bool rotationalDrag = true, addedMass = true, addedRotationalInertia = true;

@@ -13,8 +13,8 @@ TaylorGreenCase TaylorGreenCase::read(CaseReader& r) {
   c.cells = int(r.integer("domain.cells", std::nullopt, R{8, 1024}));
   c.thicknessCells = int(r.integer("domain.thickness_cells", 4, R{1, 1024}));
   c.amplitude_ms = r.number("flow.amplitude", std::nullopt, R{0.0, {}, true});
-  c.collision = r.string("numerics.collision", "cumulant", {"cumulant", "bgk"});
-  c.precision = r.string("numerics.precision", "float", {"float", "double"});
+  c.collision = readChoice<kernels::CollisionKind>(r, "numerics.collision", kernels::CollisionKind::Cumulant);
+  c.precision = readChoice<Precision>(r, "numerics.precision", Precision::Float);
   c.latticeSpeed = r.number("numerics.lattice_speed", 0.05, R{0.0, 0.4, true});
   c.maxLatticeSpeed = r.number("numerics.max_lattice_speed", UnitConverter::defaultMaxLatticeSpeed, R{0.0, 0.5, true});
   c.endTime_s = r.number("run.end_time", std::nullopt, R{0.0, {}, true});
@@ -35,8 +35,8 @@ TaylorGreenSetup TaylorGreenCase::setup() const {
   s.u0 = u.latticeSpeed();
   s.tau = u.tau();
   s.steps = std::max(1.0, std::round(u.timeToLattice(endTime_s)));
-  s.collision = kernels::collisionFromName(collision);
-  s.precision = precisionFromName(precision);
+  s.collision = collision;
+  s.precision = precision;
   return s;
 }
 
@@ -44,7 +44,7 @@ int runTaylorGreenCase(const TaylorGreenCase& c) {
   const UnitConverter u = c.units();
   const TaylorGreenSetup s = c.setup();
   fmt::print("Taylor-Green vortex: {}^2 x {} cells, {} collision, {} storage\n{}", c.cells, c.thicknessCells,
-             c.collision, c.precision, u.report());
+             caseName(c.collision), caseName(c.precision), u.report());
   const auto r = runTaylorGreen(s);
   const double nuSI = r.nuMeasured / u.viscosityLattice() * c.viscosity_m2s;
   const double err = (nuSI - c.viscosity_m2s) / c.viscosity_m2s;

@@ -3,6 +3,7 @@
 // reports the measured viscosity in SI against the set one. Test: tests/src/test_CaseReader.cpp
 #pragma once
 #include <string>
+#include "src/case/CaseChoices.hpp"
 #include "src/case/CaseReader.hpp"
 #include "src/validate/common/TaylorGreen.hpp"
 #include "src/flow/UnitConverter.hpp"
@@ -16,8 +17,8 @@ struct TaylorGreenCase {
   int cells = 64;
   int thicknessCells = 4;
   double amplitude_ms = 0.1;
-  std::string collision = "cumulant";
-  std::string precision = "float";
+  kernels::CollisionKind collision = kernels::CollisionKind::Cumulant;
+  Precision precision = Precision::Float;
   double latticeSpeed = 0.05;
   double maxLatticeSpeed = UnitConverter::defaultMaxLatticeSpeed;
   double endTime_s = 0.02;

@@ -128,7 +128,7 @@ auto gridOrRefuse(const FlappingCase& c, F make) {
   }
 }
 
-int valueBytes(const FlappingCase& c) { return c.precision == "double" ? 8 : 4; }
+int valueBytes(const FlappingCase& c) { return c.precision == Precision::Double ? 8 : 4; }
 
 /// Boundary links near the wing and the output buffers (MemoryEstimate.hpp).
 void addRunBuffers(MemoryEstimate& m, const FlappingCase& c, const Plan& p, double dx_m, double snapshotCells) {
@@ -159,8 +159,8 @@ void planNested(const FlappingCase& c, Plan& p) {
                                  c.viscosity_m2s, c.density_kgm3, gridOptions(c), c.levels, c.levelMarginCells);
   });
   auto& g = *p.nested;
-  g.spec.collision = kernels::collisionFromName(c.collision);
-  g.spec.interface = kernels::refinement::interfaceFromName(c.interface);
+  g.spec.collision = c.collision;
+  g.spec.interface = c.interface;
   g.spec.tau0 = 0.5 + std::ldexp(g.units.tau() - 0.5, -(c.levels - 1));
   p.s.dt_s = g.units.dt_s;
   double updatesPerCoarse = 0;
@@ -179,7 +179,7 @@ void planNested(const FlappingCase& c, Plan& p) {
 void warnLongRun(const FlappingCase& c, const Plan& p, int threads) {
   double seconds;
   std::string basis;
-  if (c.backend == "quasi-steady") {
+  if (c.backend == Backend::QuasiSteady) {
     seconds = double(p.totalSteps) * c.strips * 3 / kNominalStripsPerSecond;
     basis = fmt::format("{} steps x {} strips at a nominal {:.0e} strip evaluations/s", p.totalSteps, c.strips,
                         kNominalStripsPerSecond);
@@ -204,12 +204,12 @@ Plan planRun(const FlappingCase& c, const RunOptions& opt) {
   if (p.phiDotMax == 0 && p.s.hinge)  // phi = 0, free pitch decay: the pitch sets the speed scale
     p.phiDotMax = coupling::freePitchEdgeSpeed_m_s(p.s.theta0_rad, p.s.hinge->stiffness_Nm_per_rad(p.s.theta0_rad, 0),
                                                    c.Jy_kgm2, p.pp.maxChord_m) / p.pp.span_m;
-  if (c.backend == "lbm" && !(p.phiDotMax * p.pp.span_m > 0))
+  if (c.backend == Backend::Lbm && !(p.phiDotMax * p.pp.span_m > 0))
     throw CaseError(fmt::format("{}: key 'kinematics.phi_amplitude_deg' (or the phi series): the peak tip speed is 0, "
                                 "and the wing starts at rest (kinematics.theta_initial_deg = 0), so the LBM has no velocity "
                                 "scale for its time step; give a flapping amplitude > 0 or an initial pitch angle",
                                 c.sourcePath));
-  if (c.backend == "quasi-steady") p.s.dt_s = p.T / c.stepsPerPeriod;
+  if (c.backend == Backend::QuasiSteady) p.s.dt_s = p.T / c.stepsPerPeriod;
   else if (c.levels > 1) planNested(c, p);
   else planUniform(c, p);
   p.stepsPerPeriod = std::lround(p.T / p.s.dt_s);
@@ -263,7 +263,7 @@ CheckpointIdentity checkpointIdentity(const FlappingCase& c, const Plan& p) {
   if (p.uniform) id.grid.push_back({p.uniform->frame.box.nx, p.uniform->frame.box.ny, p.uniform->frame.box.nz});
   if (p.nested)
     for (const auto& l : p.nested->spec.levels) id.grid.push_back({l.n[0], l.n[1], l.n[2]});
-  if (!id.grid.empty()) id.precision = c.precision;
+  if (!id.grid.empty()) id.precision = caseName(c.precision);
   return id;
 }
 
@@ -283,8 +283,8 @@ nlohmann::json uniformGridJson(const FlappingCase& c, const Plan& p) {
           {"mach_tip", peakTip * g.frame.dt_s / g.frame.dx_m * std::sqrt(3.0)},
           {"sponge_cells", g.sponge.cells},
           {"far_field", "equilibrium at rest behind the absorbing layer"},
-          {"collision", c.collision},
-          {"precision", c.precision},
+          {"collision", caseName(c.collision)},
+          {"precision", caseName(c.precision)},
           {"bytes", double(bx.cells()) * 2 * 27 * valueBytes(c)},
           {"bytes_estimate", p.memory.total()}};
 }
@@ -302,7 +302,7 @@ void printUniformGrid(const Plan& p, const nlohmann::json& j) {
 template <class TT>
 void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWriter* vtk) {
   const auto& g = *p.uniform;
-  auto b = std::make_shared<LbmWingBackend<TT>>(p.planform, g.frame, g.faces, kernels::collisionFromName(c.collision),
+  auto b = std::make_shared<LbmWingBackend<TT>>(p.planform, g.frame, g.faces, c.collision,
                                                 g.units.tau(), c.density_kgm3, g.rotationPoint_m);
   b->flow().setSponge(g.sponge);
   f.advance = [b] { b->advance(); };
@@ -322,7 +322,7 @@ void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotW
 
 Flow buildUniformFlow(const FlappingCase& c, Plan& p, output::FlowSnapshotWriter* vtk, bool quiet) {
   Flow f;
-  if (c.precision == "double") setupUniform<double>(c, p, f, vtk);
+  if (c.precision == Precision::Double) setupUniform<double>(c, p, f, vtk);
   else setupUniform<float>(c, p, f, vtk);
   f.cells = p.cellUpdatesPerStep;
   f.grid = uniformGridJson(c, p);
@@ -392,8 +392,8 @@ void nestedGridJson(const FlappingCase& c, const Plan& p, nlohmann::json& j) {
             {"mach_tip", peakTip * g.units.dt_s / g.units.dx_m * std::sqrt(3.0)},
             {"sponge_cells", g.spec.sponge.cells},
             {"far_field", "equilibrium at rest behind the absorbing layer (level 0)"},
-            {"collision", c.collision},
-            {"precision", c.precision},
+            {"collision", caseName(c.collision)},
+            {"precision", caseName(c.precision)},
             {"bytes_estimate", p.memory.total()}});
 }
 
@@ -412,7 +412,7 @@ void printNestedGrid(const FlappingCase& c, const Plan& p, const nlohmann::json&
 
 Flow buildNestedFlow(const FlappingCase& c, Plan& p, output::FlowSnapshotWriter* vtk, bool quiet) {
   Flow f;
-  if (c.precision == "double") setupNested<double>(c, p, f, vtk);
+  if (c.precision == Precision::Double) setupNested<double>(c, p, f, vtk);
   else setupNested<float>(c, p, f, vtk);
   nestedGridJson(c, p, f.grid);
   if (!quiet) printNestedGrid(c, p, f.grid);
@@ -431,7 +431,7 @@ Flow buildFlow(const FlappingCase& c, Plan& p, output::FlowSnapshotWriter* vtk, 
 
 std::unique_ptr<output::FlowSnapshotWriter> makeSnapshotWriter(const FlappingCase& c, const Plan& p,
                                                                output::SnapshotSchedule& schedule) {
-  if (!(c.vtkEveryPeriods > 0 || !c.vtkPhases.empty()) || c.backend != "lbm") return nullptr;
+  if (!(c.vtkEveryPeriods > 0 || !c.vtkPhases.empty()) || c.backend != Backend::Lbm) return nullptr;
   output::SnapshotOptions so;
   so.sampling.stride = c.vtkStride;
   schedule.period_s = p.T;
@@ -443,8 +443,8 @@ std::unique_ptr<output::FlowSnapshotWriter> makeSnapshotWriter(const FlappingCas
 void printCaseLine(const FlappingCase& c, const Plan& p, const Flow& f) {
   fmt::print("case {}: backend {}, mode {}, planform {} (S = {:.2f} mm^2, R = {:.2f} mm, c̄ = {:.3f} mm), f = {} Hz, "
              "{} periods, pitch scheme {}, dt = {:.4g} us, Re = {:.0f}\n",
-             c.name, f.backend->name(), c.mode, p.planform.name(), p.pp.area_m2 * 1e6, p.pp.span_m * 1e3,
-             p.pp.meanChord_m * 1e3, c.frequency_Hz, c.periods, c.scheme, p.s.dt_s * 1e6, p.Re);
+             c.name, f.backend->name(), caseName(c.mode), p.planform.name(), p.pp.area_m2 * 1e6, p.pp.span_m * 1e3,
+             p.pp.meanChord_m * 1e3, c.frequency_Hz, c.periods, caseName(c.scheme), p.s.dt_s * 1e6, p.Re);
   if (f.advance) fmt::print("memory (estimated before allocating):\n{}", p.memory.report());
 }
 
@@ -464,13 +464,13 @@ nlohmann::json buildSummary(const FlappingCase& c, const Plan& p, const Flow& f,
   nlohmann::json j;
   j["case"] = c.name;
   j["status"] = o.status;
-  j["backend"] = c.backend;
+  j["backend"] = caseName(c.backend);
   j["backend_description"] = f.backend->name();
-  j["mode"] = c.mode;
+  j["mode"] = caseName(c.mode);
   j["planform"] = p.planform.name();
   j["frequency_Hz"] = c.frequency_Hz;
   j["periods"] = c.periods;
-  j["pitch_scheme"] = c.scheme;
+  j["pitch_scheme"] = caseName(c.scheme);
   j["dt_s"] = p.s.dt_s;
   j["reynolds"] = p.Re;
   j["wall_s"] = wall_s;
@@ -524,7 +524,7 @@ bool lastRowBad(const coupling::TimeSeries& ts) {
 }
 
 std::string lossOfLoadsMessage(const FlappingCase& c, const Plan& p, const coupling::TimeSeries& ts) {
-  const std::string fix = c.backend == "quasi-steady"
+  const std::string fix = c.backend == Backend::QuasiSteady
                               ? "more quasi_steady.steps_per_period, or check the hinge and mass keys (a stiff hinge "
                                 "on a light wing needs a smaller step)"
                               : "a smaller lbm.max_lattice_speed or more lbm.cells_per_chord";

@@ -32,24 +32,23 @@ auto refuseAs(const FlappingCase& c, const std::string& key, const std::string& 
 coupling::AngleSignalPtr makeSignal(const FlappingCase& c, const AngleSpec& a, const std::string& prefix) {
   const double f = c.frequency_Hz;
   coupling::AngleSignalPtr s;
-  if (a.type == "sine")
+  if (a.type == AngleForm::Sine)
     s = std::make_shared<coupling::FourierSeries>(
         coupling::FourierSeries::sine(f, a.amplitude_deg * kDeg, a.phase_deg * kDeg, a.mean_deg * kDeg));
-  else if (a.type == "cosine")
+  else if (a.type == AngleForm::Cosine)
     s = std::make_shared<coupling::FourierSeries>(
         coupling::FourierSeries::cosine(f, a.amplitude_deg * kDeg, a.phase_deg * kDeg, a.mean_deg * kDeg));
-  else if (a.type == "fourier") {
+  else if (a.type == AngleForm::Fourier) {
     std::vector<double> cs, sn;
     for (double v : a.cos_deg) cs.push_back(v * kDeg);
     for (double v : a.sin_deg) sn.push_back(v * kDeg);
     s = std::make_shared<coupling::FourierSeries>(f, a.mean_deg * kDeg, cs, sn);
   } else {
     coupling::Smoothing sm;
-    if (a.smoothing == "fourier") sm = coupling::FourierFitSmoothing{f, a.harmonics};
+    if (a.smoothing == CsvSmoothing::Fourier) sm = coupling::FourierFitSmoothing{f, a.harmonics};
     else sm = coupling::LowPassSmoothing{a.cutoff_Hz, 4};
-    const auto unit = a.csvUnit == "deg" ? coupling::AngleUnit::Degrees : coupling::AngleUnit::Radians;
     s = refuseAs(c, prefix + "_csv", "'" + a.csvPath + "'", "give a file of (t [s], angle) rows, t increasing",
-                 [&] { return std::make_shared<coupling::SampledSignal>(coupling::SampledSignal::fromCsv(a.csvPath, unit, sm)); });
+                 [&] { return std::make_shared<coupling::SampledSignal>(coupling::SampledSignal::fromCsv(a.csvPath, a.csvUnit, sm)); });
   }
   if (c.rampPeriods > 0) s = std::make_shared<coupling::RampedSignal>(s, c.rampPeriods / f);
   return s;
@@ -68,12 +67,12 @@ void checkHingeTable(const FlappingCase& c) {
 }
 
 coupling::HingePtr makeHinge(const FlappingCase& c) {
-  if (c.hingeType == "linear") return std::make_shared<coupling::LinearHinge>(c.kh_Nm_rad);
-  if (c.hingeType == "flexure") {
+  if (c.hingeType == HingeType::Linear) return std::make_shared<coupling::LinearHinge>(c.kh_Nm_rad);
+  if (c.hingeType == HingeType::Flexure) {
     coupling::FlexureGeometry g{c.flexureE_Pa, c.flexureWidth_m, c.flexureThickness_m, c.flexureLength_m};
     return std::make_shared<coupling::LinearHinge>(coupling::LinearHinge::fromFlexure(g));
   }
-  if (c.hingeType == "table") {
+  if (c.hingeType == HingeType::Table) {
     checkHingeTable(c);
     std::vector<double> th;
     for (double v : c.tableTheta_deg) th.push_back(v * kDeg);
@@ -112,12 +111,12 @@ coupling::FsiSetup buildFsiSetup(const FlappingCase& c, const geometry::Planform
   const double T = 1.0 / c.frequency_Hz;
   coupling::FsiSetup s;
   s.mass = massOf(c, pp);
-  if (c.mode != "active")
-    s.hinge = refuseAs(c, "hinge.type", "\"" + c.hingeType + "\"", "", [&] { return makeHinge(c); });
+  if (c.mode != coupling::PitchMode::Active)
+    s.hinge = refuseAs(c, "hinge.type", "\"" + caseName(c.hingeType) + "\"", "", [&] { return makeHinge(c); });
   s.flapping = makeSignal(c, c.phi, "kinematics.phi");
-  if (c.mode == "active") s.pitching = makeSignal(c, c.theta, "kinematics.theta");
-  s.scheme = coupling::parsePitchScheme(c.scheme);
-  s.mode = coupling::parsePitchMode(c.mode);
+  if (c.mode == coupling::PitchMode::Active) s.pitching = makeSignal(c, c.theta, "kinematics.theta");
+  s.scheme = c.scheme;
+  s.mode = c.mode;
   s.theta0_rad = c.thetaInitial_deg * kDeg;
   s.thetaDot0_rad_s = c.thetaRateInitial_deg_s * kDeg;
   s.tEnd_s = c.periods * T;
@@ -133,7 +132,7 @@ double peakFlappingRate(const coupling::AngleSignal& phi, double period_s) {
 
 std::vector<std::string> caseWarnings(const FlappingCase& c) {
   std::vector<std::string> w;
-  if (c.hingeType == "table" && c.mode != "active") {
+  if (c.hingeType == HingeType::Table && c.mode != coupling::PitchMode::Active) {
     // M_h is the restoring moment (M_h = -k_h theta for a linear hinge): a rising M_h is a negative stiffness
     const auto& th = c.tableTheta_deg;
     const auto& m = c.tableMoment_Nm;
@@ -168,10 +167,8 @@ coupling::QuasiSteadyParams qsParams(const FlappingCase& c) {
   q.airDensity_kg_m3 = c.density_kgm3;
   q.cl0 = c.clFit[0], q.cl1 = c.clFit[1], q.cl2 = c.clFit[2], q.cl3_deg = c.clFit[3];
   q.cd0 = c.cdFit[0], q.cd1 = c.cdFit[1], q.cd2 = c.cdFit[2], q.cd3_deg = c.cdFit[3];
-  q.forceModel = c.forceModel == "lift-drag" ? coupling::TranslationalForceModel::LiftDrag
-                                             : coupling::TranslationalForceModel::NormalForce;
-  q.normalForm = c.normalForm == "magnitude" ? coupling::NormalCoefficientForm::Magnitude
-                                             : coupling::NormalCoefficientForm::Projection;
+  q.forceModel = c.forceModel;
+  q.normalForm = c.normalForm;
   q.copSlope = c.copSlope;
   q.copOffset = c.copOffset;
   q.rotationalDrag = c.rotationalDrag;

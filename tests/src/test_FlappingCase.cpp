@@ -53,7 +53,7 @@ TEST(FlappingCase, DefaultsAreTheBenchmark) {
   EXPECT_DOUBLE_EQ(c.Jy_kgm2, 1.7e-12);
   EXPECT_DOUBLE_EQ(c.Jyz_kgm2, -3.5e-12);
   EXPECT_DOUBLE_EQ(c.thetaInitial_deg, 54.85);
-  EXPECT_EQ(c.phi.type, "sine");
+  EXPECT_EQ(c.phi.type, AngleForm::Sine);
   EXPECT_DOUBLE_EQ(c.phi.amplitude_deg, 55.0);
   // beta = asin(phi(0)/Phi0) with phi(0) = -16.17 deg
   EXPECT_NEAR(c.phi.phase_deg, std::asin(-16.17 / 55.0) * 180 / M_PI, 1e-9);
