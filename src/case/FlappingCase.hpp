@@ -8,6 +8,8 @@
 #pragma once
 #include <string>
 #include <vector>
+#include "coupling/kinematics/BenchmarkKinematics.hpp"
+#include "coupling/pitch/MassProperties.hpp"
 #include "src/case/CaseChoices.hpp"
 #include "src/case/CaseReader.hpp"
 
@@ -37,11 +39,15 @@ struct FlappingCase {
 
   std::string planform = "eristalis";  ///< built-in name or resolved path (.csv in mm, .stl, .obj)
   double planformUnit_m = 1e-3;        ///< length unit of CSV/STL/OBJ coordinates
-  double mass_kg = 0, Jx_kgm2 = 0, Jy_kgm2 = 0, Jz_kgm2 = 0, Jyz_kgm2 = 0, yc_m = 0, zc_m = 0;
+  // the benchmark wing (MODEL.md §12)
+  double mass_kg = coupling::kBenchmarkWingMass.mass_kg;
+  double Jx_kgm2 = coupling::kBenchmarkWingMass.Jx_kgm2, Jy_kgm2 = coupling::kBenchmarkWingMass.Jy_kgm2;
+  double Jz_kgm2 = coupling::kBenchmarkWingMass.Jz_kgm2, Jyz_kgm2 = coupling::kBenchmarkWingMass.Jyz_kgm2;
+  double yc_m = coupling::kBenchmarkWingMass.yc_m, zc_m = coupling::kBenchmarkWingMass.zc_m;
 
-  double frequency_Hz = 100;
+  double frequency_Hz = coupling::BenchmarkKinematics{}.frequency_Hz;
   AngleSpec phi, theta;
-  double thetaInitial_deg = 54.85, thetaRateInitial_deg_s = 0;
+  double thetaInitial_deg = coupling::BenchmarkKinematics{}.thetaInitial_deg, thetaRateInitial_deg_s = 0;
   double rampPeriods = 0;
 
   HingeType hingeType = HingeType::Linear;
