@@ -1,4 +1,4 @@
-// wingbeat: command-line entry point (CLI11). Subcommands: run, validate, bench, plot, sweep, converge.
+// wingbeat: command-line entry point (CLI11). Subcommands: run, validate, bench, plot, sweep, converge, keys.
 // Exit codes: 0 success / passed; 1 a runtime failure (validation out of tolerance, diverged or
 // failed run); 2 bad input (any command-line error, a refused case file), before anything runs;
 // 128 + signal for a run stopped by SIGINT (130) or SIGTERM (143) after its partial outputs.
@@ -17,6 +17,7 @@
 #include "src/run/FlappingRun.hpp"
 #include "src/cli/BenchCommand.hpp"
 #include "src/cli/Converge.hpp"
+#include "src/cli/KeysCommand.hpp"
 #include "src/cli/PlotCommand.hpp"
 #include "src/cli/Sweep.hpp"
 #include "src/validate/Cases.hpp"
@@ -134,6 +135,10 @@ int main(int argc, char** argv) {
   conv->add_option("--out", copt.outDir, "directory (default converge_<case name>)");
   conv->add_flag("--no-plot", convNoPlot, "skip the convergence plots");
 
+  // keys: the case-file key table
+  wingbeat::cli::KeysOptions kopt;
+  auto* keys = wingbeat::cli::addKeysCommand(app, kopt);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -172,6 +177,7 @@ int main(int argc, char** argv) {
       return rep.passed() ? 0 : 1;
     }
     if (*plot) return wingbeat::cli::plotRun(plotDir, plotCompare);
+    if (*keys) return wingbeat::cli::keysCommand(kopt);
     if (*sweep) return wingbeat::cli::sweepCommand(sopt, threads, !sweepNoPlot);
     if (*conv) return wingbeat::cli::convergeCommand(copt, threads, !convNoPlot);
     if (*bench) {
