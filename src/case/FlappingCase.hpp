@@ -2,7 +2,9 @@
 // flapped, passively (or actively) pitching wing of MODEL.md with either aerodynamic backend.
 // Reading is strict (CaseReader): every key is checked for type and range before anything
 // runs; relative paths are resolved against the case file's folder. resolvedToml() writes the
-// case back with every default filled in (a valid case file itself).
+// case back with every default filled in (a valid case file itself). The keys, their ranges
+// and meanings are the table of src/case/CaseKeys.hpp; a plain key's default is the
+// initialiser of its member below.
 // Units: SI in the file except angles, which are in degrees where the key ends in _deg.
 // Test: tests/src/test_FlappingCase.cpp
 #pragma once
