@@ -219,6 +219,12 @@ void lbmKeys(std::vector<CaseKey>& k) {
   k.push_back(plain("lbm.sponge_chords", &FC::spongeChords, R{0.0, 10.0}, "c̄",
                     "absorbing layer inside the margin, thinner than `lbm.margin_chords`"));
   k.push_back(plain("lbm.sponge_strength", &FC::spongeStrength, R{0.0, 1.0, true}, "", "σ_max of the absorbing layer"));
+  k.push_back(plain("lbm.plate_edge_blend_cells", &FC::plateEdgeBlend_cells, R{0.0, 3.0}, "cells",
+                    "width, in finest-level cells, over which the plate's outline is smeared (partial links); 0: "
+                    "sharp edges"));
+  k.push_back(plain("lbm.swept_spread_steps", &FC::sweptSpreadSteps, R{1.0, 64.0}, "steps",
+                    "finest steps over which the momentum of nodes the plate sweeps across (or covers/uncovers) is "
+                    "charged evenly; 1: charged at once"));
   k.push_back(plain("lbm.collision", &FC::collision, R{}, "", "collision operator"));
   k.push_back(plain("lbm.precision", &FC::precision, R{}, "", "storage precision"));
 }

@@ -66,6 +66,8 @@ struct FlappingCase {
   int levelMarginCells = 6;  ///< margin of each level around the next finer one, its own cells
   kernels::refinement::InterfaceScheme interface = kernels::refinement::InterfaceScheme::Rescaled;  ///< coarse-fine coupling
   double maxLatticeSpeed = 0.1, marginChords = 2.5, spongeChords = 1.0, spongeStrength = 0.1;
+  double plateEdgeBlend_cells = 1.0;  ///< plate outline smearing width (src/flow/MovingBodies.hpp), cells
+  int sweptSpreadSteps = 16;          ///< steps the swept-node momentum is spread over
   kernels::CollisionKind collision = kernels::CollisionKind::Cumulant;
   Precision precision = Precision::Float;
 
