@@ -20,7 +20,10 @@ const FlappingCase& defaults() {
 template <class E>
 std::string choiceList() {
   std::string s;
-  for (const auto& n : caseNames<E>()) s += (s.empty() ? "" : "/") + fmt::format("`\"{}\"`", n);
+  for (const auto& n : caseNames<E>()) {
+    if (!s.empty()) s += '/';
+    s += fmt::format("`\"{}\"`", n);
+  }
   return s;
 }
 
@@ -41,7 +44,10 @@ std::string valueText(const T& v) {
   else if constexpr (std::is_same_v<T, double>) return caseNumberText(v);
   else {
     std::string s;
-    for (double x : v) s += (s.empty() ? "" : ", ") + caseNumberText(x);
+    for (double x : v) {
+      if (!s.empty()) s += ", ";
+      s += caseNumberText(x);
+    }
     return "[" + s + "]";
   }
 }
@@ -67,18 +73,32 @@ void writeValue(toml::table& t, const std::string& leaf, const T& v) {
   } else t.insert_or_assign(leaf, v);
 }
 
-/// A plain key bound to member `m`, whose initialiser in FlappingCase is the default.
-template <class T>
-CaseKey plain(std::string key, T FC::*m, CaseRange range, std::string unit, std::string doc) {
-  CaseKey k{std::move(key), typeOf<T>(), valueText(defaults().*m), range, "", std::move(unit), std::move(doc)};
-  k.read = [m](const CaseKey& k, CaseReader& r, FC& c) { c.*m = readValue<T>(r, k, c, defaults().*m); };
-  k.write = [m](const CaseKey& k, const FC& c, toml::table& t) { writeValue(t, k.leaf(), c.*m); };
+/// A row only documenting a key that FlappingCase::read reads by hand.
+CaseKey byHand(std::string key, std::string type, std::string def, CaseRange range, std::string unit, std::string doc) {
+  CaseKey k;
+  k.key = std::move(key);
+  k.type = std::move(type);
+  k.defaultText = std::move(def);
+  k.range = range;
+  k.unit = std::move(unit);
+  k.doc = std::move(doc);
   return k;
 }
 
-/// A row only documenting a key that FlappingCase::read reads by hand.
-CaseKey byHand(std::string key, std::string type, std::string def, CaseRange range, std::string unit, std::string doc) {
-  return CaseKey{std::move(key), std::move(type), std::move(def), range, "", std::move(unit), std::move(doc)};
+/// [min, no maximum).
+CaseRange atLeast(double min) {
+  CaseRange r;
+  r.min = min;
+  return r;
+}
+
+/// A plain key bound to member `m`, whose initialiser in FlappingCase is the default.
+template <class T>
+CaseKey plain(std::string key, T FC::*m, CaseRange range, std::string unit, std::string doc) {
+  CaseKey k = byHand(std::move(key), typeOf<T>(), valueText(defaults().*m), range, std::move(unit), std::move(doc));
+  k.read = [m](const CaseKey& k, CaseReader& r, FC& c) { c.*m = readValue<T>(r, k, c, defaults().*m); };
+  k.write = [m](const CaseKey& k, const FC& c, toml::table& t) { writeValue(t, k.leaf(), c.*m); };
+  return k;
 }
 
 template <class E>
@@ -113,9 +133,9 @@ void caseAndFluidKeys(std::vector<CaseKey>& k) {
   k.push_back(plain("case.backend", &FC::backend, R{}, "", "aerodynamic backend"));
   k.push_back(plain("case.mode", &FC::mode, R{}, "", "θ from [E6] / θ prescribed / no air"));
   k.push_back(plain("case.periods", &FC::periods, R{1.0, 1000.0}, "", "simulated flapping periods"));
-  k.push_back(upTo(byHand("case.average_first_period", "integer", "last − 1 (≥ 1)", R{1.0}, "",
+  k.push_back(upTo(byHand("case.average_first_period", "integer", "last − 1 (≥ 1)", atLeast(1.0), "",
                           "first period averaged (1-based)"), "case.average_last_period", &FC::averageLast));
-  k.push_back(upTo(byHand("case.average_last_period", "integer", "`case.periods`", R{1.0}, "",
+  k.push_back(upTo(byHand("case.average_last_period", "integer", "`case.periods`", atLeast(1.0), "",
                           "last period averaged (inclusive)"), "case.periods", &FC::periods));
   k.push_back(plain("fluid.density", &FC::density_kgm3, R{0.0, 2e4, true}, "kg/m³", "fluid density ρ"));
   k.push_back(plain("fluid.kinematic_viscosity", &FC::viscosity_m2s, R{0.0, 1.0, true}, "m²/s", "kinematic viscosity ν"));
@@ -172,7 +192,7 @@ void kinematicsKeys(std::vector<CaseKey>& k) {
                     "θ(0) (passive/vacuum)"));
   k.push_back(plain("kinematics.theta_rate_initial_deg_s", &FC::thetaRateInitial_deg_s, R{-1e7, 1e7}, "deg/s",
                     "θ̇(0)"));
-  k.push_back(upTo(plain("kinematics.ramp_periods", &FC::rampPeriods, R{0.0}, "",
+  k.push_back(upTo(plain("kinematics.ramp_periods", &FC::rampPeriods, atLeast(0.0), "",
                          "blend φ (and θ) from rest over this many periods with a C² quintic smoothstep (average "
                          "only after the ramp)"), "case.periods", &FC::periods));
 }
@@ -251,7 +271,7 @@ void quasiSteadyKeys(std::vector<CaseKey>& k) {
 
 void outputKeys(std::vector<CaseKey>& k) {
   k.push_back(plain("output.rows_per_period", &FC::rowsPerPeriod, R{1.0, 1e6}, "", "rows of timeseries.csv per period"));
-  k.push_back(upTo(plain("output.vtk_every_periods", &FC::vtkEveryPeriods, R{0.0}, "",
+  k.push_back(upTo(plain("output.vtk_every_periods", &FC::vtkEveryPeriods, atLeast(0.0), "",
                          "snapshot interval in periods (0: only at `output.vtk_phases`)"), "case.periods", &FC::periods));
   k.push_back(plain("output.vtk_phases", &FC::vtkPhases, R{0.0, 1.0, false, true}, "",
                     "flow snapshots at these phases t/T of every period (LBM)"));
