@@ -85,7 +85,7 @@ CaseKey byHand(std::string key, std::string type, std::string def, CaseRange ran
   return k;
 }
 
-/// [min, no maximum).
+/// value >= min, no maximum.
 CaseRange atLeast(double min) {
   CaseRange r;
   r.min = min;
@@ -96,8 +96,8 @@ CaseRange atLeast(double min) {
 template <class T>
 CaseKey plain(std::string key, T FC::*m, CaseRange range, std::string unit, std::string doc) {
   CaseKey k = byHand(std::move(key), typeOf<T>(), valueText(defaults().*m), range, std::move(unit), std::move(doc));
-  k.read = [m](const CaseKey& k, CaseReader& r, FC& c) { c.*m = readValue<T>(r, k, c, defaults().*m); };
-  k.write = [m](const CaseKey& k, const FC& c, toml::table& t) { writeValue(t, k.leaf(), c.*m); };
+  k.read = [m](const CaseKey& row, CaseReader& r, FC& c) { c.*m = readValue<T>(r, row, c, defaults().*m); };
+  k.write = [m](const CaseKey& row, const FC& c, toml::table& t) { writeValue(t, row.leaf(), c.*m); };
   return k;
 }
 
