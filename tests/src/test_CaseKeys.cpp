@@ -1,7 +1,8 @@
 // Tests: src/case/CaseKeys.hpp and src/cli/KeysCommand.hpp: README.md's case-file table of
 // `kind = "flapping"` is the one `wingbeat keys --markdown` prints (so it cannot drift from the
-// reader); every key of a resolved case has a row; a plain key's row drives its reading (range
-// and required-ness) and its default is the FlappingCase initialiser.
+// reader); every key of a resolved case (each hinge type, angle form and mode) has a row, so
+// it has a README row too; a plain key's row drives its reading (range and required-ness) and
+// its default is the FlappingCase initialiser.
 #include <gtest/gtest.h>
 #include <fmt/format.h>
 #include <fstream>
