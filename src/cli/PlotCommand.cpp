@@ -1,4 +1,5 @@
 #include "src/cli/PlotCommand.hpp"
+#include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -85,6 +86,13 @@ int plotSweep(const std::string& sweepDir) {
 int plotConvergence(const std::string& convergeDir) {
   if (!hasFile(convergeDir, "convergence.json", "not a directory of `wingbeat converge`")) return kPlotBadInput;
   return runScript(plotScript("plot_convergence.py"), {convergeDir});
+}
+
+CLI::App* addPlotCommand(CLI::App& app, PlotCommandOptions& o) {
+  auto* plot = app.add_subcommand("plot", "plot a run directory (DIR/plots/*.png) with output/plot_run.py");
+  plot->add_option("dir", o.dir, "run directory of `wingbeat run --out DIR`")->required()->check(CLI::ExistingDirectory);
+  plot->add_option("--compare", o.compareDir, "second run directory, overlaid")->check(CLI::ExistingDirectory);
+  return plot;
 }
 
 }  // namespace wingbeat::cli

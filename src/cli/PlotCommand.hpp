@@ -8,6 +8,10 @@
 #pragma once
 #include <string>
 
+namespace CLI {
+class App;
+}
+
 namespace wingbeat::cli {
 
 /// Exit codes of the plot functions besides the script's own.
@@ -30,5 +34,11 @@ int plotRun(const std::string& dir, const std::string& compareDir = "");
 int plotSweep(const std::string& sweepDir);
 /// output/plot_convergence.py DIR (DIR/convergence.json of `wingbeat converge`): DIR/plots/convergence_*.png.
 int plotConvergence(const std::string& convergeDir);
+
+struct PlotCommandOptions {
+  std::string dir, compareDir;
+};
+/// Adds the `plot` subcommand to `app`; returns it (true when given).
+CLI::App* addPlotCommand(CLI::App& app, PlotCommandOptions& o);
 
 }  // namespace wingbeat::cli
