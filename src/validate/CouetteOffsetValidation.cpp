@@ -15,26 +15,15 @@
 
 namespace wingbeat::validate {
 
-Report couetteOffset(const Options& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
-  Report r;
-  r.caseName = "couette-offset";
-  const auto coll = kernels::collisionFromName(opt.collision);
-  const auto prec = precisionFromName(opt.precision);
-  const bool dbl = prec == Precision::Double;
-  auto base = [&]() {
-    OffsetChannelSetup s;
-    s.collision = coll;
-    s.precision = prec;
-    s.tolerance = dbl ? 1e-11 : 1e-6;
-    return s;
-  };
-  // convergence at a fixed odd offset (both walls off the nodes, different q each side)
-  std::vector<double> hs = opt.quick ? std::vector<double>{8.4, 16.4, 32.4} : std::vector<double>{8.4, 16.4, 32.4, 64.4};
+namespace {
+
+/// Poiseuille convergence at a fixed odd offset (both walls off the nodes, different q each
+/// side): observed order and the wall force against the body force.
+void addConvergence(Report& r, const OffsetChannelSetup& base, const std::vector<double>& hs) {
   std::vector<double> err;
   double forceRatio = 0;
   for (double h : hs) {
-    auto s = base();
+    auto s = base;
     s.height = h;
     s.qa = 0.3;
     s.uMax = 0.05 * 8.0 / h;
@@ -50,10 +39,13 @@ Report couetteOffset(const Options& opt) {
   const std::size_t m = err.size() - 1;
   r.add("order", std::log(err[m - 1] / err[m]) / std::log(hs[m] / hs[m - 1]), 2.0, 0.15, "Poiseuille, offset walls");
   r.add("wall_force_balance", forceRatio, 1.0, 1e-6, "sum F_x(plates) / (F cells)");
-  // q independence at H ~ 16
+}
+
+/// Spread of the Poiseuille L2 error over the offset q_a at H ~ 16.
+void addOffsetSweep(Report& r, const OffsetChannelSetup& base) {
   double emin = 1e30, emax = 0;
   for (double qa : {0.05, 0.25, 0.5, 0.75, 0.95}) {
-    auto s = base();
+    auto s = base;
     s.height = 16.0 + 0.37;
     s.qa = qa;
     s.uMax = 0.025;
@@ -63,21 +55,39 @@ Report couetteOffset(const Options& opt) {
     r.lines.push_back(fmt::format("q sweep: plate a at node+{:.2f}, H=16.37: L2 error={:.4e}", qa, res.l2Error));
   }
   r.addMaximum("q_spread", emax / emin, 10.0, "max/min L2 error over q_a in [0.05, 0.95]");
-  {
-    auto s = base();
-    s.couette = true;
-    s.height = 12.6;
-    s.qa = 0.2;
-    s.uMax = 0.05;
-    const auto res = runOffsetChannel(s);
-    const double nu = (s.tau - 0.5) / 3.0;
-    // plate a is sheared from both sides: the channel (height H) and the periodic complement
-    const double shear = nu * s.uMax * (1.0 / s.height + 1.0 / res.complementHeight);
-    r.lines.push_back(fmt::format("Couette H=12.6: L2 error={:.3e}, shear force on plate a {:.6e} (exact {:.6e})",
-                                  res.l2Error, res.couetteForce, shear));
-    r.addMaximum("couette_l2_error", res.l2Error, 1e-4, "linear profile, offset walls, Ma=0.087");
-    r.add("couette_wall_shear", res.couetteForce, shear, 1e-4, "rho nu U (1/H + 1/H_out) per cell area");
-  }
+}
+
+/// Couette flow between offset walls: the linear profile and the shear on plate a.
+void addCouette(Report& r, const OffsetChannelSetup& base) {
+  auto s = base;
+  s.couette = true;
+  s.height = 12.6;
+  s.qa = 0.2;
+  s.uMax = 0.05;
+  const auto res = runOffsetChannel(s);
+  const double nu = (s.tau - 0.5) / 3.0;
+  // plate a is sheared from both sides: the channel (height H) and the periodic complement
+  const double shear = nu * s.uMax * (1.0 / s.height + 1.0 / res.complementHeight);
+  r.lines.push_back(fmt::format("Couette H=12.6: L2 error={:.3e}, shear force on plate a {:.6e} (exact {:.6e})",
+                                res.l2Error, res.couetteForce, shear));
+  r.addMaximum("couette_l2_error", res.l2Error, 1e-4, "linear profile, offset walls, Ma=0.087");
+  r.add("couette_wall_shear", res.couetteForce, shear, 1e-4, "rho nu U (1/H + 1/H_out) per cell area");
+}
+
+}  // namespace
+
+Report couetteOffset(const Options& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Report r;
+  r.caseName = "couette-offset";
+  OffsetChannelSetup base;
+  base.collision = kernels::collisionFromName(opt.collision);
+  base.precision = precisionFromName(opt.precision);
+  base.tolerance = base.precision == Precision::Double ? 1e-11 : 1e-6;
+  std::vector<double> hs = opt.quick ? std::vector<double>{8.4, 16.4, 32.4} : std::vector<double>{8.4, 16.4, 32.4, 64.4};
+  addConvergence(r, base, hs);
+  addOffsetSweep(r, base);
+  addCouette(r, base);
   r.grid = {{"h", hs}, {"collision", opt.collision}, {"precision", opt.precision}};
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -50,40 +50,48 @@ struct CouetteGridResult {
 constexpr double kGap2 = kR2_m * kR2_m - kR1_m * kR1_m;
 constexpr double kA = -kOmega_radps * kR1_m * kR1_m / kGap2, kB = kOmega_radps * kR1_m * kR1_m * kR2_m * kR2_m / kGap2;
 
-template <class T>
-CouetteGridResult runGrid(int n, double tau, double re, kernels::CollisionKind coll, double tolerance,
-                          std::int64_t maxSteps) {
-  const double dx = kR2_m / n;
-  const double nu = kOmega_radps * kR1_m * (kR2_m - kR1_m) / re;
-  const UnitConverter uc = UnitConverter::fromTau(dx, tau, kOmega_radps * kR1_m, kR2_m - kR1_m, nu, kRho_kgm3);
-  uc.check(0.1);
+using Mem = Exec::memory_space;
+
+/// Grid n: 2n + 6 nodes across (n cells along R2), one node thick.
+geometry::LatticeFrame couetteFrame(int n, double dx, const UnitConverter& uc) {
   const int nxy = 2 * n + 6;
   geometry::LatticeFrame frame;
   frame.dx_m = dx;
   frame.dt_s = uc.dt_s;
   frame.box = kernels::Box{nxy, nxy, 1};
-  // axis off the nodes: centre at node (n + 3) + (0.31, 0.17) cells
-  const Eigen::Vector3d centre = frame.node_m(n + 3, n + 3, 0) + dx * Eigen::Vector3d(0.31, 0.17, 0.0);
+  return frame;
+}
+
+/// The inner cylinder rotating at kOmega_radps about the axis through `centre`, and the outer
+/// one (inverted: fluid inside) at rest.
+std::vector<BodySpec> couetteBodies(const Eigen::Vector3d& centre) {
   const geometry::Shape cyl = geometry::Shape::cylinder(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), kR1_m);
   const geometry::Shape outer =
       geometry::Shape::cylinder(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), kR2_m).inverted();
   const geometry::Pose pose{Eigen::Matrix3d::Identity(), centre};
   const Eigen::Vector3d omega(0, 0, kOmega_radps);
-  std::vector<BodySpec> bodies{{cyl, [pose, omega](double) { return geometry::RigidMotion(pose, Eigen::Vector3d::Zero(), omega); }},
-                               {outer, [pose](double) { return geometry::RigidMotion(pose); }}};
-  UniformBodyFlow<T, Exec> flow(frame, kernels::FaceSet{}, coll, uc.tau(), kRho_kgm3, bodies);
+  return {{cyl, [pose, omega](double) { return geometry::RigidMotion(pose, Eigen::Vector3d::Zero(), omega); }},
+          {outer, [pose](double) { return geometry::RigidMotion(pose); }}};
+}
 
-  // exact field on the host, lattice units; solid nodes at rest
-  const int cells = nxy * nxy;
-  kernels::MacroFields<typename Exec::memory_space> macro(cells, true);
+/// The exact velocity (lattice units) at every node and which nodes are fluid.
+struct ExactField {
+  std::vector<double> ex, ey;
+  std::vector<char> fluid;
+  std::int64_t fluidNodes = 0;
+};
+
+/// Initialises the lattice from the exact field (solid nodes at rest) and returns that field.
+template <class T>
+ExactField initialiseExact(UniformBodyFlow<T, Exec>& flow, const geometry::LatticeFrame& frame,
+                           const Eigen::Vector3d& centre, const UnitConverter& uc, kernels::MacroFields<Mem>& macro) {
+  const int nxy = frame.box.nx, cells = nxy * nxy;
   auto rhoH = Kokkos::create_mirror_view(macro.rho);
   auto uH = Kokkos::create_mirror_view(macro.u);
   auto gH = Kokkos::create_mirror_view(macro.gradU);
-  std::vector<double> ex(cells, 0.0), ey(cells, 0.0);
-  std::vector<char> fluid(cells, 0);
+  ExactField f{std::vector<double>(cells, 0.0), std::vector<double>(cells, 0.0), std::vector<char>(cells, 0), 0};
   const auto maskH = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), flow.solidMask());
-  const double toLu = uc.dt_s / dx;
-  CouetteGridResult res;
+  const double toLu = uc.dt_s / frame.dx_m;
   for (int j = 0; j < nxy; ++j)
     for (int i = 0; i < nxy; ++i) {
       const int c = frame.box.index(i, j, 0);
@@ -93,13 +101,13 @@ CouetteGridResult runGrid(int n, double tau, double re, kernels::CollisionKind c
       for (int k = 0; k < 9; ++k) gH(c, k) = 0.0;
       uH(c, 0) = uH(c, 1) = uH(c, 2) = 0.0;
       if (maskH(c) & geometry::kSolid) continue;  // solid nodes at rest
-      fluid[c] = 1;
-      ++res.fluidNodes;
+      f.fluid[c] = 1;
+      ++f.fluidNodes;
       const double ut = kA * r + kB / r;
-      ex[c] = -ut * y / r * toLu;
-      ey[c] = ut * x / r * toLu;
-      uH(c, 0) = ex[c];
-      uH(c, 1) = ey[c];
+      f.ex[c] = -ut * y / r * toLu;
+      f.ey[c] = ut * x / r * toLu;
+      uH(c, 0) = f.ex[c];
+      uH(c, 1) = f.ey[c];
       // u = (-(A + B/r^2) y, (A + B/r^2) x): gradient in lattice units (per cell, per step)
       const double g = kA + kB / r2, dg = -2 * kB / (r2 * r2);  // d g / d(x_k) = dg * x_k
       gH(c, 0) = -dg * x * y * uc.dt_s;            // du/dx
@@ -111,43 +119,56 @@ CouetteGridResult runGrid(int n, double tau, double re, kernels::CollisionKind c
   Kokkos::deep_copy(macro.u, uH);
   Kokkos::deep_copy(macro.gradU, gH);
   kernels::initFromMacro<T>(flow.lattice().space(), flow.lattice().state(), macro, uc.tau());
+  return f;
+}
 
+/// Sum of the density over the fluid nodes of macro.rho as last computed (lattice units).
+double storedFluidMass(const kernels::MacroFields<Mem>& macro, const std::vector<char>& fluid) {
+  auto rhoH = Kokkos::create_mirror_view(macro.rho);
+  Kokkos::deep_copy(rhoH, macro.rho);
+  double m = 0;
+  for (std::size_t c = 0; c < fluid.size(); ++c)
+    if (fluid[c]) m += rhoH(c);
+  return m;
+}
+
+/// z moments of the inner and outer cylinder after the last step [N m].
+struct WallMoments {
+  double inner = 0, outer = 0;
+};
+
+/// Steps in blocks of 200 until the velocity changes by less than tolerance * uWall over a
+/// block (after the first) or maxSteps; sets res.steps, l2, linf and converged.
+template <class T>
+WallMoments marchToSteady(UniformBodyFlow<T, Exec>& flow, kernels::MacroFields<Mem>& macro, const ExactField& f,
+                          double uWall, double tolerance, std::int64_t maxSteps, CouetteGridResult& res) {
   const double zero[3] = {0, 0, 0};
-  const double uWall = kOmega_radps * kR1_m * toLu;
+  const int cells = int(f.fluid.size());
+  auto uH = Kokkos::create_mirror_view(macro.u);
   std::vector<double> prevX(cells, 0.0), prevY(cells, 0.0);
-  double mInner = 0, mOuter = 0;
+  WallMoments m;
   const int block = 200;
-  auto fluidMass = [&]() {
-    kernels::computeMacro<T>(flow.lattice().space(), flow.lattice().state(), macro, zero);
-    Kokkos::deep_copy(rhoH, macro.rho);
-    double m = 0;
-    for (int c = 0; c < cells; ++c)
-      if (fluid[c]) m += rhoH(c);
-    return m;
-  };
-  const double mass0 = fluidMass();
   while (res.steps < maxSteps) {
     for (int k = 0; k < block; ++k) {
       flow.step();
       if (k == block - 1) {
-        mInner = flow.loads()[0].moment_Nm[2];
-        mOuter = flow.loads()[1].moment_Nm[2];
+        m.inner = flow.loads()[0].moment_Nm[2];
+        m.outer = flow.loads()[1].moment_Nm[2];
       }
     }
     res.steps += block;
     kernels::computeMacro<T>(flow.lattice().space(), flow.lattice().state(), macro, zero);
     Kokkos::deep_copy(uH, macro.u);
-    Kokkos::deep_copy(rhoH, macro.rho);
     double change = 0, e2 = 0, n2 = 0, einf = 0;
     for (int c = 0; c < cells; ++c) {
-      if (!fluid[c]) continue;
+      if (!f.fluid[c]) continue;
       if (!std::isfinite(uH(c, 0))) throw std::runtime_error("cylindrical-couette diverged");
       change = std::max(change, std::max(std::abs(uH(c, 0) - prevX[c]), std::abs(uH(c, 1) - prevY[c])));
       prevX[c] = uH(c, 0);
       prevY[c] = uH(c, 1);
-      const double ddx = uH(c, 0) - ex[c], ddy = uH(c, 1) - ey[c];
+      const double ddx = uH(c, 0) - f.ex[c], ddy = uH(c, 1) - f.ey[c];
       e2 += ddx * ddx + ddy * ddy;
-      n2 += ex[c] * ex[c] + ey[c] * ey[c];
+      n2 += f.ex[c] * f.ex[c] + f.ey[c] * f.ey[c];
       einf = std::max(einf, std::sqrt(ddx * ddx + ddy * ddy));
     }
     res.l2 = std::sqrt(e2 / n2);
@@ -157,17 +178,39 @@ CouetteGridResult runGrid(int n, double tau, double re, kernels::CollisionKind c
       break;
     }
   }
-  double mass = 0;
-  for (int c = 0; c < cells; ++c)
-    if (fluid[c]) mass += rhoH(c);
+  return m;
+}
+
+template <class T>
+CouetteGridResult runGrid(int n, double tau, double re, kernels::CollisionKind coll, double tolerance,
+                          std::int64_t maxSteps) {
+  const double dx = kR2_m / n;
+  const double nu = kOmega_radps * kR1_m * (kR2_m - kR1_m) / re;
+  const UnitConverter uc = UnitConverter::fromTau(dx, tau, kOmega_radps * kR1_m, kR2_m - kR1_m, nu, kRho_kgm3);
+  uc.check(0.1);
+  const geometry::LatticeFrame frame = couetteFrame(n, dx, uc);
+  // axis off the nodes: centre at node (n + 3) + (0.31, 0.17) cells
+  const Eigen::Vector3d centre = frame.node_m(n + 3, n + 3, 0) + dx * Eigen::Vector3d(0.31, 0.17, 0.0);
+  UniformBodyFlow<T, Exec> flow(frame, kernels::FaceSet{}, coll, uc.tau(), kRho_kgm3, couetteBodies(centre));
+
+  kernels::MacroFields<Mem> macro(frame.box.nx * frame.box.ny, true);
+  const ExactField f = initialiseExact(flow, frame, centre, uc, macro);
+  CouetteGridResult res;
+  res.fluidNodes = f.fluidNodes;
+  const double zero[3] = {0, 0, 0};
+  kernels::computeMacro<T>(flow.lattice().space(), flow.lattice().state(), macro, zero);
+  const double mass0 = storedFluidMass(macro, f.fluid);
+  const double uWall = kOmega_radps * kR1_m * uc.dt_s / dx;
+  const WallMoments m = marchToSteady(flow, macro, f, uWall, tolerance, maxSteps, res);
+  const double mass = storedFluidMass(macro, f.fluid);
   res.meanRho = mass / double(res.fluidNodes);
   res.massGainPerStep = (mass / mass0 - 1) / double(res.steps);
   // the interpolated bounce-back does not conserve mass exactly at curved walls, so the fluid
   // density drifts; the stress scales with it: mu = rho_mean nu
   const double mu = kRho_kgm3 * res.meanRho * nu, length = dx * frame.box.nz;
   const double exactInner = -4 * kPi * mu * kB * length;  // the fluid brakes the rotation
-  res.torqueRatio = mInner / exactInner;
-  res.outerBalance = -mOuter / mInner;
+  res.torqueRatio = m.inner / exactInner;
+  res.outerBalance = -m.outer / m.inner;
   res.n = n;
   res.tau = uc.tau();
   res.uWall_lu = uWall;

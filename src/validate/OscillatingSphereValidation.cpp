@@ -86,6 +86,35 @@ Eigen::Vector2d firstHarmonic(const std::vector<double>& t, const std::vector<do
   return Eigen::Vector2d(c[2], c[3]);
 }
 
+/// First harmonics of the force along e (fe) and across it (fl) sampled at steps t, against
+/// Stokes' oscillating-sphere force F = -(c1 + i w c2) U (rho = 1, lattice units): amplitude
+/// ratio, phase, lateral ratio and the noise about the fit.
+void compareWithStokes(const std::vector<double>& t, const std::vector<double>& fe, const std::vector<double>& fl,
+                       const OscillationSetup& s, OscillationResult& r) {
+  const double nu = (s.tau - 0.5) / 3, a = s.a;
+  const double w = r.omega, u0 = r.u0;
+  // phasors: y = Re[Y e^{i w t}] with Y = ca - i cb; U = U0 sin = Re[-i U0 e^{i w t}]
+  std::vector<double> res;
+  const Eigen::Vector2d h = firstHarmonic(t, fe, w, &res), hl = firstHarmonic(t, fl, w);
+  double sq = 0, mx = 0;
+  for (double v : res) {
+    sq += v * v;
+    mx = std::max(mx, std::abs(v));
+  }
+  r.noiseRms = std::sqrt(sq / double(res.size())) / h.norm();
+  r.noiseMax = mx / h.norm();
+  const std::complex<double> F(h[0], -h[1]), U(0.0, -u0);
+  const double mu = nu;  // rho = 1
+  const double c1 = 6 * kPi * mu * a * (1 + s.aOverDelta);
+  const double c2 = 3 * kPi * a * a * std::sqrt(2 * mu / w) * (1 + 2 * s.aOverDelta / 9);
+  const std::complex<double> exact = -(c1 + std::complex<double>(0.0, w * c2)) * U;
+  r.amplitudeRatio = std::abs(F) / std::abs(exact);
+  r.phaseMeasuredDeg = std::arg(-F / U) * 180 / kPi;
+  r.phaseExactDeg = std::arg(-exact / U) * 180 / kPi;
+  r.phaseErrorDeg = r.phaseMeasuredDeg - r.phaseExactDeg;
+  r.lateralRatio = hl.norm() / h.norm();
+}
+
 template <class T>
 OscillationResult oscillate(const OscillationSetup& s, kernels::CollisionKind coll) {
   OscillationResult r;
@@ -132,26 +161,7 @@ OscillationResult oscillate(const OscillationSetup& s, kernels::CollisionKind co
   r.steps = skip + measure;
   r.mlups = double(frame.box.cells()) * double(r.steps) / wall / 1e6;
 
-  // phasors: y = Re[Y e^{i w t}] with Y = ca - i cb; U = U0 sin = Re[-i U0 e^{i w t}]
-  std::vector<double> res;
-  const Eigen::Vector2d h = firstHarmonic(t, fe, w, &res), hl = firstHarmonic(t, fl, w);
-  double sq = 0, mx = 0;
-  for (double v : res) {
-    sq += v * v;
-    mx = std::max(mx, std::abs(v));
-  }
-  r.noiseRms = std::sqrt(sq / double(res.size())) / h.norm();
-  r.noiseMax = mx / h.norm();
-  const std::complex<double> F(h[0], -h[1]), U(0.0, -u0);
-  const double mu = nu;  // rho = 1
-  const double c1 = 6 * kPi * mu * a * (1 + s.aOverDelta);
-  const double c2 = 3 * kPi * a * a * std::sqrt(2 * mu / w) * (1 + 2 * s.aOverDelta / 9);
-  const std::complex<double> exact = -(c1 + std::complex<double>(0.0, w * c2)) * U;
-  r.amplitudeRatio = std::abs(F) / std::abs(exact);
-  r.phaseMeasuredDeg = std::arg(-F / U) * 180 / kPi;
-  r.phaseExactDeg = std::arg(-exact / U) * 180 / kPi;
-  r.phaseErrorDeg = r.phaseMeasuredDeg - r.phaseExactDeg;
-  r.lateralRatio = hl.norm() / h.norm();
+  compareWithStokes(t, fe, fl, s, r);
   return r;
 }
 

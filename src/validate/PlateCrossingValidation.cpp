@@ -44,6 +44,25 @@ struct CrossingResult {
   int nx = 0, ny = 0, nz = 0, crossing = 0;
 };
 
+/// Lift noise relative to |mean lift|: rms about the running mean over one plane crossing (2 hc
+/// + 1 steps), and the largest deviations of the per-step and the crossing-averaged lift from
+/// the running mean over one chord of travel (2 hw + 1 steps).
+void measureNoise(const std::vector<double>& lift, double meanL, int hc, int hw, CrossingResult& r) {
+  double sq = 0, worst = 0, worstCross = 0;
+  int count = 0;
+  for (int i = hw; i + hw < int(lift.size()); ++i) {
+    const double chordMean = windowMean(lift, i, hw), crossingMean = windowMean(lift, i, hc);
+    const double d = lift[i] - crossingMean;
+    sq += d * d;
+    ++count;
+    worst = std::max(worst, std::abs(lift[i] - chordMean));
+    worstCross = std::max(worstCross, std::abs(crossingMean - chordMean));
+  }
+  r.rms = std::sqrt(sq / count) / std::abs(meanL);
+  r.spike = worst / std::abs(meanL);
+  r.spikeCrossing = worstCross / std::abs(meanL);
+}
+
 /// aheadCells: clear length ahead of the plate at the end of its travel (scale 1 cells).
 template <class T>
 CrossingResult translate(int scale, double yawDeg, int aheadCells, kernels::CollisionKind coll) {
@@ -103,20 +122,7 @@ CrossingResult translate(int scale, double yawDeg, int aheadCells, kernels::Coll
   r.cl = meanL / q;
   r.cd = sumD / n / q;
   r.crossing = int(std::lround(1.0 / uLU));  // steps between two lattice planes crossing
-  const int hc = r.crossing / 2, hw = int(std::lround(chordSteps)) / 2;
-  double sq = 0, worst = 0, worstCross = 0;
-  int count = 0;
-  for (int i = hw; i + hw < int(lift.size()); ++i) {
-    const double chordMean = windowMean(lift, i, hw), crossingMean = windowMean(lift, i, hc);
-    const double d = lift[i] - crossingMean;
-    sq += d * d;
-    ++count;
-    worst = std::max(worst, std::abs(lift[i] - chordMean));
-    worstCross = std::max(worstCross, std::abs(crossingMean - chordMean));
-  }
-  r.rms = std::sqrt(sq / count) / std::abs(meanL);
-  r.spike = worst / std::abs(meanL);
-  r.spikeCrossing = worstCross / std::abs(meanL);
+  measureNoise(lift, meanL, r.crossing / 2, int(std::lround(chordSteps)) / 2, r);
   r.steps = steps;
   r.nx = nx;
   r.ny = ny;

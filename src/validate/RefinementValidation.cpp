@@ -8,10 +8,10 @@
 // viscosity from the decay within 2 % of the set one; refined L2 error no larger than the
 // uniform coarse one (no interface artefacts; also on a band of 2 coarse cells around the
 // interface) and the cost ratio (cell updates refined / uniform fine). Run at tau_0 = 0.55
-// (tau - 1/2 small, the regime of the flapping runs). Status: the full run (64^2) passes
-// (refined L2 0.92x the uniform coarse, 1.04x the uniform fine; Rohde's interface 28x);
-// --quick (32^2) fails the L2 check at 1.43x (the interface error falls faster than the
-// bulk one), so ctest asserts 1.6x there and runs the full case as well.
+// (tau - 1/2 small, the regime of the flapping runs). The L2 criterion holds at the full size
+// (64^2); at --quick (32^2) the interface error, which falls faster with resolution than the
+// bulk error, still dominates, so tests/validation/test_RefinementTaylorGreen.cpp bounds the
+// ratio there at 1.6.
 #include "src/validate/RefinementValidation.hpp"
 #include <fmt/format.h>
 #include <algorithm>
@@ -20,6 +20,32 @@
 #include "src/validate/common/RefinementTaylorGreen.hpp"
 
 namespace wingbeat::validate {
+namespace {
+
+/// Rohde's volumetric interface on the refined grid, as published (uniform explosion, inner
+/// ghosts only stream) and with the linear explosion and collided inner ghosts: its lines, its
+/// L2 errors in r.grid and its mass conservation (round-off) as a check.
+void addRohdeComparison(Report& r, const RefinedTaylorGreenSetup& s, bool dbl) {
+  RefinedTaylorGreenSetup u = s;  // Rohde's volumetric interface, for comparison
+  u.grid = RefinedTaylorGreenSetup::Grid::Refined;
+  u.interface = kernels::refinement::InterfaceScheme::Rohde;
+  const auto rl = runRefinedTaylorGreen(u);  // with our changes (linear, collided inner ghosts)
+  u.linearExplosion = false;
+  u.collideInnerGhosts = false;
+  const auto ru = runRefinedTaylorGreen(u);  // as published
+  r.lines.push_back(fmt::format("refined, Rohde 2006 as published (uniform explosion, ghosts only stream): nu={:.6g} "
+                                "L2={:.4e} L2(interface band)={:.4e} mass drift={:.2e}",
+                                ru.nuMeasured, ru.l2Error, ru.l2ErrorInterface, ru.massDrift));
+  r.lines.push_back(fmt::format("refined, Rohde 2006 + linear explosion + collided inner ghosts: nu={:.6g} L2={:.4e} "
+                                "mass drift={:.2e}",
+                                rl.nuMeasured, rl.l2Error, rl.massDrift));
+  r.grid["l2_refined_rohde_as_published"] = ru.l2Error;
+  r.grid["l2_refined_rohde_linear"] = rl.l2Error;
+  r.addMaximum("mass_drift_rohde", std::max(std::abs(ru.massDrift), std::abs(rl.massDrift)), dbl ? 1e-12 : 1e-5,
+               "relative, Rohde's volumetric interface (round-off)");
+}
+
+}  // namespace
 
 Report refinementTaylorGreen(const Options& opt) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -54,25 +80,7 @@ Report refinementTaylorGreen(const Options& opt) {
                fmt::format("L2 refined {:.3e}, uniform coarse {:.3e}, uniform fine {:.3e}", ref.l2Error, c.l2Error, f.l2Error));
   r.addMaximum("l2_interface_refined_over_coarse", ref.l2ErrorInterface / c.l2ErrorInterface, 1.0,
                "band of 2 coarse cells around the interface");
-  {
-    RefinedTaylorGreenSetup u = s;  // Rohde's volumetric interface, for comparison
-    u.grid = RefinedTaylorGreenSetup::Grid::Refined;
-    u.interface = kernels::refinement::InterfaceScheme::Rohde;
-    const auto rl = runRefinedTaylorGreen(u);  // with our changes (linear, collided inner ghosts)
-    u.linearExplosion = false;
-    u.collideInnerGhosts = false;
-    const auto ru = runRefinedTaylorGreen(u);  // as published
-    r.lines.push_back(fmt::format("refined, Rohde 2006 as published (uniform explosion, ghosts only stream): nu={:.6g} "
-                                  "L2={:.4e} L2(interface band)={:.4e} mass drift={:.2e}",
-                                  ru.nuMeasured, ru.l2Error, ru.l2ErrorInterface, ru.massDrift));
-    r.lines.push_back(fmt::format("refined, Rohde 2006 + linear explosion + collided inner ghosts: nu={:.6g} L2={:.4e} "
-                                  "mass drift={:.2e}",
-                                  rl.nuMeasured, rl.l2Error, rl.massDrift));
-    r.grid["l2_refined_rohde_as_published"] = ru.l2Error;
-    r.grid["l2_refined_rohde_linear"] = rl.l2Error;
-    r.addMaximum("mass_drift_rohde", std::max(std::abs(ru.massDrift), std::abs(rl.massDrift)), dbl ? 1e-12 : 1e-5,
-                 "relative, Rohde's volumetric interface (round-off)");
-  }
+  addRohdeComparison(r, s, dbl);
   r.lines.push_back(fmt::format("L2 refined / uniform fine = {:.3f}; refined / uniform coarse = {:.3f}",
                                 ref.l2Error / f.l2Error, ref.l2Error / c.l2Error));
   r.lines.push_back(fmt::format("cost: cell updates refined / uniform fine = {:.3f}, memory refined / uniform fine = {:.3f}",

@@ -45,27 +45,80 @@ struct RevolvingBox {
   double radialChords = 2.5, belowChords = 4.0;
 };
 
+/// Scales and box of one run: speed uSI = 1 m/s at r2 (0.05 in lattice units), dx = c̄ /
+/// cellsPerChord, rotation about O at omega = uSI / r2 after a ramp of one chord of travel.
+struct RevolvingScale {
+  geometry::PlanformProperties props;
+  double cbar, r2, dt, tau, omega, theta, tRamp;
+  geometry::LatticeFrame frame;
+  Eigen::Vector3d O;
+  static constexpr double uSI = 1.0;
+};
+
+RevolvingScale revolvingScale(const geometry::Planform& planform, double alphaDeg, int cellsPerChord, double re,
+                              RevolvingBox boxChords) {
+  RevolvingScale sc;
+  sc.props = planform.properties();
+  const double cbar = sc.props.meanChord_m, R = sc.props.span_m;
+  sc.cbar = cbar;
+  sc.r2 = sc.props.r2hat * R;
+  const double dx = cbar / cellsPerChord;
+  const double uSI = RevolvingScale::uSI, uLU = 0.05;  // speed at r2
+  sc.dt = uLU * dx / uSI;
+  const double nu = uSI * cbar / re;
+  sc.tau = 3 * nu * sc.dt / (dx * dx) + 0.5;
+  sc.omega = uSI / sc.r2;
+  sc.theta = (90.0 - alphaDeg) * kPi / 180.0;
+  sc.frame.dx_m = dx;
+  sc.frame.dt_s = sc.dt;
+  const double halfXY = R + boxChords.radialChords * cbar;
+  const int nxy = int(std::ceil(2 * halfXY / dx)), nz = int(std::ceil((3 + boxChords.belowChords) * cbar / dx));
+  sc.frame.box = kernels::Box{nxy, nxy, nz};
+  sc.O = Eigen::Vector3d(nxy / 2.0 * dx + 0.31 * dx, nxy / 2.0 * dx - 0.17 * dx, 3 * cbar);
+  sc.tRamp = cbar / uSI;  // one chord of travel at r2
+  return sc;
+}
+
+/// Per-step lift, stroke angle and force (SI) over the averaging window, with their sums.
+struct RevolvingSamples {
+  std::vector<double> lift, phis, force[3];
+  double sumL = 0, sumD = 0;
+  Eigen::Vector3d sumF = Eigen::Vector3d::Zero();
+};
+
+/// Largest deviations from the running mean over one chord of travel (`win` steps): of the
+/// per-step lift (and the span's angle to the nearest lattice axis there), of the lift averaged
+/// over `ac` steps, and of the force vector while the span is >= kOffAxisDeg off every axis.
+void measureSpikes(const RevolvingSamples& smp, int win, int ac, RevolvingResult& r) {
+  const auto& lift = smp.lift;
+  const double n = double(lift.size());
+  double worst = 0, worstAc = 0, worstOff = 0;
+  for (int i = win / 2; i + win / 2 < int(lift.size()); ++i) {
+    const double m = windowMean(lift, i, win / 2);
+    const double quarter = std::fmod(std::abs(smp.phis[i]) * 180.0 / kPi, 90.0);
+    const double axisDeg = std::min(quarter, 90.0 - quarter);
+    if (std::abs(lift[i] - m) > worst) r.spikeAxisDeg = axisDeg;
+    if (axisDeg >= kOffAxisDeg) {
+      double dev2 = 0;
+      for (int d = 0; d < 3; ++d) dev2 += std::pow(smp.force[d][i] - windowMean(smp.force[d], i, win / 2), 2);
+      worstOff = std::max(worstOff, std::sqrt(dev2));
+    }
+    worst = std::max(worst, std::abs(lift[i] - m));
+    worstAc = std::max(worstAc, std::abs(windowMean(lift, i, ac / 2) - m));
+  }
+  r.spike = worst / std::abs(smp.sumL / n);
+  r.spikeAcoustic = worstAc / std::abs(smp.sumL / n);
+  r.spikeOffAxis = worstOff / (smp.sumF / n).norm();
+}
+
 template <class T>
 RevolvingResult revolve(double alphaDeg, int cellsPerChord, double re, double travelChords, RevolvingBox boxChords,
                         kernels::CollisionKind coll) {
   const auto planform = geometry::Planform::named("eristalis");
-  const auto props = planform.properties();
-  const double cbar = props.meanChord_m, R = props.span_m, r2 = props.r2hat * R;
-  const double dx = cbar / cellsPerChord;
-  const double uSI = 1.0, uLU = 0.05;  // speed at r2
-  const double dt = uLU * dx / uSI;
-  const double nu = uSI * cbar / re;
-  const double tau = 3 * nu * dt / (dx * dx) + 0.5;
-  const double omega = uSI / r2;
-  const double theta = (90.0 - alphaDeg) * kPi / 180.0;
-  geometry::LatticeFrame frame;
-  frame.dx_m = dx;
-  frame.dt_s = dt;
-  const double halfXY = R + boxChords.radialChords * cbar;
-  const int nxy = int(std::ceil(2 * halfXY / dx)), nz = int(std::ceil((3 + boxChords.belowChords) * cbar / dx));
-  frame.box = kernels::Box{nxy, nxy, nz};
-  const Eigen::Vector3d O(nxy / 2.0 * dx + 0.31 * dx, nxy / 2.0 * dx - 0.17 * dx, 3 * cbar);
-  const double tRamp = cbar / uSI;  // one chord of travel at r2
+  const RevolvingScale sc = revolvingScale(planform, alphaDeg, cellsPerChord, re, boxChords);
+  const double cbar = sc.cbar, dt = sc.dt, uSI = RevolvingScale::uSI;
+  const double tRamp = sc.tRamp, omega = sc.omega, theta = sc.theta;
+  const Eigen::Vector3d O = sc.O;
   auto phiOf = [=](double t, double& rate) { return smoothStart(t, tRamp, omega, rate); };
   BodySpec wing{geometry::Shape::plate(planform), [=](double t) {
                   double rate;
@@ -75,15 +128,13 @@ RevolvingResult revolve(double alphaDeg, int cellsPerChord, double re, double tr
                 }};
   kernels::FaceSet faces;
   for (int f = 0; f < 6; ++f) faces.kind[f] = kernels::FaceKind::Outflow;
-  UniformBodyFlow<T, Exec> flow(frame, faces, coll, tau, 1.2, {wing});
+  UniformBodyFlow<T, Exec> flow(sc.frame, faces, coll, sc.tau, 1.2, {wing});
   flow.initialiseUniform(Eigen::Vector3d::Zero());
   const double tEnd = tRamp * 0.5 + travelChords * cbar / uSI;  // travel at r2 incl. the ramp's half chord
   const std::int64_t steps = std::int64_t(std::ceil(tEnd / dt));
   const std::int64_t avgFrom = std::int64_t(std::ceil((tRamp * 0.5 + 0.5 * travelChords * cbar / uSI) / dt));
-  const double q = 0.5 * 1.2 * uSI * uSI * props.area_m2;
-  std::vector<double> lift, phis, force[3];
-  double sumL = 0, sumD = 0;
-  Eigen::Vector3d sumF = Eigen::Vector3d::Zero();
+  const double q = 0.5 * 1.2 * uSI * uSI * sc.props.area_m2;
+  RevolvingSamples smp;
   const auto t0 = std::chrono::steady_clock::now();
   for (std::int64_t s = 0; s < steps; ++s) {
     const double t = flow.time_s();
@@ -95,46 +146,30 @@ RevolvingResult revolve(double alphaDeg, int cellsPerChord, double re, double tr
     const double L = -F[2];
     const double D = F[0] * std::cos(phi) + F[1] * std::sin(phi);  // F . Rz(phi) e_x: opposes the motion
     if (s >= avgFrom) {
-      sumL += L;
-      sumD += D;
-      lift.push_back(L);
-      phis.push_back(phi);
-      for (int d = 0; d < 3; ++d) force[d].push_back(F[d]);
-      sumF += F;
+      smp.sumL += L;
+      smp.sumD += D;
+      smp.lift.push_back(L);
+      smp.phis.push_back(phi);
+      for (int d = 0; d < 3; ++d) smp.force[d].push_back(F[d]);
+      smp.sumF += F;
     }
   }
   flow.lattice().fence();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   RevolvingResult r;
-  const double n = double(lift.size());
-  r.cl = sumL / n / q;
-  r.cd = sumD / n / q;
+  const double n = double(smp.lift.size());
+  r.cl = smp.sumL / n / q;
+  r.cd = smp.sumD / n / q;
   // spikes: deviation from the running mean over one chord of travel, of the raw per-step
   // lift and of the lift averaged over one acoustic transit of the mean chord (c̄/cs steps)
   const int win = std::max(3, int(std::lround(cbar / uSI / dt)));
   const int ac = std::max(1, int(std::lround(cellsPerChord * std::sqrt(3.0))));
-  double worst = 0, worstAc = 0, worstOff = 0;
-  for (int i = win / 2; i + win / 2 < int(lift.size()); ++i) {
-    const double m = windowMean(lift, i, win / 2);
-    const double quarter = std::fmod(std::abs(phis[i]) * 180.0 / kPi, 90.0);
-    const double axisDeg = std::min(quarter, 90.0 - quarter);
-    if (std::abs(lift[i] - m) > worst) r.spikeAxisDeg = axisDeg;
-    if (axisDeg >= kOffAxisDeg) {
-      double dev2 = 0;
-      for (int d = 0; d < 3; ++d) dev2 += std::pow(force[d][i] - windowMean(force[d], i, win / 2), 2);
-      worstOff = std::max(worstOff, std::sqrt(dev2));
-    }
-    worst = std::max(worst, std::abs(lift[i] - m));
-    worstAc = std::max(worstAc, std::abs(windowMean(lift, i, ac / 2) - m));
-  }
-  r.spike = worst / std::abs(sumL / n);
-  r.spikeAcoustic = worstAc / std::abs(sumL / n);
-  r.spikeOffAxis = worstOff / (sumF / n).norm();
+  measureSpikes(smp, win, ac, r);
   r.steps = steps;
-  r.nx = nxy;
-  r.ny = nxy;
-  r.nz = nz;
-  r.cells = frame.box.cells();
+  r.nx = sc.frame.box.nx;
+  r.ny = sc.frame.box.ny;
+  r.nz = sc.frame.box.nz;
+  r.cells = sc.frame.box.cells();
   r.mlups = double(r.cells) * steps / wall / 1e6;
   return r;
 }

@@ -53,6 +53,51 @@ struct ChannelResult {
   bool converged = false;
 };
 
+/// The channel box: nx = length / dx cells along x, ny = nz across, halfway walls at 0 and H.
+geometry::LatticeFrame channelFrame(int ny, double length_m, double dx, double dt) {
+  geometry::LatticeFrame frame;
+  frame.dx_m = dx;
+  frame.dt_s = dt;
+  frame.box = kernels::Box{int(std::lround(length_m / dx)), ny, ny};
+  for (int d = 0; d < 3; ++d) frame.origin_m[d] = 0.5 * dx;  // halfway walls at 0 and H
+  return frame;
+}
+
+/// Walls on y and z, zero-gradient outflow at x = L, and a bounce-back velocity inlet at x = 0
+/// with the benchmark profile (toLattice = dt / dx).
+kernels::FaceSet channelFaces(const geometry::LatticeFrame& frame, double toLattice) {
+  const double dx = frame.dx_m;
+  kernels::FaceSet faces;
+  for (int f = 2; f < 6; ++f) faces.kind[f] = kernels::FaceKind::Wall;
+  faces.kind[1] = kernels::FaceKind::Outflow;
+  // x face: (a, b) = (y, z)
+  kernels::setFaceProfile(faces, frame.box, 0, kernels::FaceKind::Wall, [&](int j, int k) {
+    return std::array<double, 3>{inflow_mps((j + 0.5) * dx, (k + 0.5) * dx) * toLattice, 0.0, 0.0};
+  });
+  return faces;
+}
+
+/// Equilibrium of the inflow profile at every node.
+template <class T>
+void startFromInflow(UniformBodyFlow<T, Exec>& flow, const geometry::LatticeFrame& frame, double toLattice,
+                     double tau) {
+  const double dx = frame.dx_m;
+  kernels::MacroFields<typename Exec::memory_space> m(frame.box.cells(), false);
+  auto hr = Kokkos::create_mirror_view(m.rho);
+  auto hu = Kokkos::create_mirror_view(m.u);
+  for (int k = 0; k < frame.box.nz; ++k)
+    for (int j = 0; j < frame.box.ny; ++j)
+      for (int i = 0; i < frame.box.nx; ++i) {
+        const int c = frame.box.index(i, j, k);
+        hr(c) = 1.0;
+        hu(c, 0) = inflow_mps((j + 0.5) * dx, (k + 0.5) * dx) * toLattice;
+        hu(c, 1) = hu(c, 2) = 0.0;
+      }
+  Kokkos::deep_copy(m.rho, hr);
+  Kokkos::deep_copy(m.u, hu);
+  kernels::initFromMacro<T>(flow.lattice().space(), flow.lattice().state(), m, tau);
+}
+
 /// ny cells across H; length_m: channel length (the benchmark's kL_m, or shorter);
 /// uMaxLu: U_m in lattice units; tolerance: relative change of the window-mean drag that counts
 /// as steady; tMax: limit in units of D / U_mean.
@@ -60,43 +105,17 @@ template <class T>
 ChannelResult channelCylinder(int ny, double length_m, double uMaxLu, double tolerance, double tMin, double tMax,
                               kernels::CollisionKind coll) {
   const double dx = kH_m / ny, dt = uMaxLu * dx / kUm_mps;
-  const int nx = int(std::lround(length_m / dx)), nz = ny;
   const double tau = 3.0 * kNu_m2ps * dt / (dx * dx) + 0.5;
-  geometry::LatticeFrame frame;
-  frame.dx_m = dx;
-  frame.dt_s = dt;
-  frame.box = kernels::Box{nx, ny, nz};
-  for (int d = 0; d < 3; ++d) frame.origin_m[d] = 0.5 * dx;  // halfway walls at 0 and H
-  kernels::FaceSet faces;
-  for (int f = 2; f < 6; ++f) faces.kind[f] = kernels::FaceKind::Wall;
-  faces.kind[1] = kernels::FaceKind::Outflow;
+  const geometry::LatticeFrame frame = channelFrame(ny, length_m, dx, dt);
+  const int nx = frame.box.nx, nz = frame.box.nz;
   const double toLattice = dt / dx;
-  // bounce-back velocity inlet; x face: (a, b) = (y, z)
-  kernels::setFaceProfile(faces, frame.box, 0, kernels::FaceKind::Wall, [&](int j, int k) {
-    return std::array<double, 3>{inflow_mps((j + 0.5) * dx, (k + 0.5) * dx) * toLattice, 0.0, 0.0};
-  });
   const Eigen::Vector3d centre(0.5, 0.2, 0.5 * kH_m);
   BodySpec cylinder{geometry::Shape::cylinder(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 0.5 * kD_m, kH_m),
                     [centre](double) {
                       return geometry::RigidMotion(geometry::Pose{Eigen::Matrix3d::Identity(), centre});
                     }};
-  UniformBodyFlow<T, Exec> flow(frame, faces, coll, tau, kRho_kgm3, {cylinder});
-  {  // start from the inflow profile everywhere
-    kernels::MacroFields<typename Exec::memory_space> m(frame.box.cells(), false);
-    auto hr = Kokkos::create_mirror_view(m.rho);
-    auto hu = Kokkos::create_mirror_view(m.u);
-    for (int k = 0; k < nz; ++k)
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) {
-          const int c = frame.box.index(i, j, k);
-          hr(c) = 1.0;
-          hu(c, 0) = inflow_mps((j + 0.5) * dx, (k + 0.5) * dx) * toLattice;
-          hu(c, 1) = hu(c, 2) = 0.0;
-        }
-    Kokkos::deep_copy(m.rho, hr);
-    Kokkos::deep_copy(m.u, hu);
-    kernels::initFromMacro<T>(flow.lattice().space(), flow.lattice().state(), m, tau);
-  }
+  UniformBodyFlow<T, Exec> flow(frame, channelFaces(frame, toLattice), coll, tau, kRho_kgm3, {cylinder});
+  startFromInflow(flow, frame, toLattice, tau);
   const double tUnit_s = kD_m / kUmean_mps;
   const std::int64_t window = std::max<std::int64_t>(1, std::llround(0.5 * tUnit_s / dt));
   const std::int64_t maxSteps = std::llround(tMax * tUnit_s / dt), minSteps = std::llround(tMin * tUnit_s / dt);

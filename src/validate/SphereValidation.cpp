@@ -91,17 +91,12 @@ DragResult sphereDrag(double re, double d, double u, int lengthD, int widthD, do
   return r;
 }
 
-/// Sphere drag with the sphere on the finest level of an L-level hierarchy: level 0 has
-/// dFine / 2^(L-1) cells per diameter over the box of the uniform run of sphereDrag (in
-/// diameters), the finest level covers [-1.5 D, +2.5 D] streamwise and +-1.25 D across the
-/// sphere, each intermediate level that box grown by 0.75 D per level on every side.
-template <class T>
-DragResult sphereDragRefined(double re, double dFine, double u, int lengthD, int widthD, double convectiveTimes,
-                             kernels::CollisionKind coll, std::int64_t& cellUpdates, double& wall_s, int levels = 2) {
+/// The hierarchy of sphereDragRefined: level 0 of nx x ny x nz cells with a velocity inlet
+/// (u, lattice) at x- and outflow at x+; levels 1 .. L-1 around the sphere (diameter dc level-0
+/// cells at `centre`, level-0 cells), tauF the finest level's relaxation time.
+kernels::refinement::HierarchySpec sphereHierarchy(kernels::CollisionKind coll, double tauF, double u, int nx, int ny,
+                                                   int nz, double dc, const Eigen::Vector3d& centre, int levels) {
   namespace kr = kernels::refinement;
-  const double dc = std::ldexp(dFine, -(levels - 1));  // diameter in level-0 cells
-  const int nx = int(std::lround(lengthD * dc)), ny = int(std::lround(widthD * dc)), nz = ny;
-  const double tauF = 3 * u * dFine / re + 0.5;
   kr::HierarchySpec spec;
   spec.collision = coll;
   spec.tau0 = 0.5 + std::ldexp(tauF - 0.5, -(levels - 1));
@@ -113,7 +108,6 @@ DragResult sphereDragRefined(double re, double dFine, double u, int lengthD, int
   l0.n[1] = ny;
   l0.n[2] = nz;
   spec.levels.push_back(l0);
-  const Eigen::Vector3d centre(nx / 3.0 + 0.31 / 2, ny / 2.0 + 0.17 / 2, nz / 2.0 - 0.23 / 2);  // level-0 cells
   // level l (1 .. L-1) box in level-0 cells: the finest box grown by 0.75 D per level above it,
   // aligned to whole cells of its parent
   double parentLo[3] = {0, 0, 0};        // level-0 position of the parent's active corner
@@ -132,6 +126,21 @@ DragResult sphereDragRefined(double re, double dFine, double u, int lengthD, int
     }
     spec.levels.push_back(b);
   }
+  return spec;
+}
+
+/// Sphere drag with the sphere on the finest level of an L-level hierarchy: level 0 has
+/// dFine / 2^(L-1) cells per diameter over the box of the uniform run of sphereDrag (in
+/// diameters), the finest level covers [-1.5 D, +2.5 D] streamwise and +-1.25 D across the
+/// sphere, each intermediate level that box grown by 0.75 D per level on every side.
+template <class T>
+DragResult sphereDragRefined(double re, double dFine, double u, int lengthD, int widthD, double convectiveTimes,
+                             kernels::CollisionKind coll, std::int64_t& cellUpdates, double& wall_s, int levels = 2) {
+  const double dc = std::ldexp(dFine, -(levels - 1));  // diameter in level-0 cells
+  const int nx = int(std::lround(lengthD * dc)), ny = int(std::lround(widthD * dc)), nz = ny;
+  const double tauF = 3 * u * dFine / re + 0.5;
+  const Eigen::Vector3d centre(nx / 3.0 + 0.31 / 2, ny / 2.0 + 0.17 / 2, nz / 2.0 - 0.23 / 2);  // level-0 cells
+  const auto spec = sphereHierarchy(coll, tauF, u, nx, ny, nz, dc, centre, levels);
   BodySpec sphere{geometry::Shape::sphere(Eigen::Vector3d::Zero(), dc / 2),
                   [centre](double) { return geometry::RigidMotion(geometry::Pose{Eigen::Matrix3d::Identity(), centre}); }};
   NestedBodyFlow<T, Exec> flow(spec, Eigen::Vector3d::Zero(), 1.0, 1.0, 1.0, {sphere});
@@ -197,6 +206,25 @@ double rotatingSphereTorqueRatio(double a, int box, double uEq, double tau, doub
   return -(sum / n) / stokes;  // the fluid resists the rotation: torque on the body is -T
 }
 
+/// Against Clift: what refinement buys, a box and a resolution the uniform grid cannot afford
+/// here (20 D x 12 D x 12 D, 24 cells per D on the finest of 3 levels, 6 on level 0).
+void addLargeBox(Report& r, const Options& opt, double re, double u, double ct, kernels::CollisionKind coll,
+                 const std::string& tag, double clift) {
+  std::int64_t updBig = 0;
+  double wallBig = 0;
+  const auto big = withPrecision(precisionFromName(opt.precision), [&](auto t) {
+    return sphereDragRefined<decltype(t)>(re, 24, u, 20, 12, ct, coll, updBig, wallBig, 3);
+  });
+  r.add(tag, big.cd, clift, 0.03,
+        fmt::format("3 levels, D = 24 finest / 6 level-0 cells, box 20 D x 12 D x 12 D, blockage {:.2f} %, drift {:.1e}",
+                    100 * big.blockage, big.drift));
+  r.lines.push_back(fmt::format("large box, 3 levels: C_D={:.4f} (Clift {:.4f}), {:.3g} cell updates (uniform at D = 24: "
+                                "{:.3g}), wall {:.1f} s, {:.1f} MLUPS", big.cd, clift, double(updBig),
+                                std::pow(24.0, 3) * 20 * 12 * 12 * (ct * 24 / u), wallBig, big.mlups));
+  r.grid["C_D_large_box_3_levels"] = big.cd;
+  r.grid["wall_large_box_s"] = wallBig;
+}
+
 }  // namespace
 
 Report sphereDragRefined(const Options& opt) {
@@ -243,21 +271,7 @@ Report sphereDragRefined(const Options& opt) {
     r.lines.push_back(fmt::format("wall-time ratio refined / uniform fine = {:.3f}", wallRef / wallFine));
     r.grid["wall_uniform_fine_s"] = wallFine;
     r.grid["C_D_uniform_fine"] = f.cd;
-    // against Clift: what refinement buys, a box and a resolution the uniform grid cannot
-    // afford here (20 D x 12 D x 12 D, 24 cells per D on the finest of 3 levels, 6 on level 0)
-    std::int64_t updBig = 0;
-    double wallBig = 0;
-    const auto big = withPrecision(precisionFromName(opt.precision), [&](auto t) {
-      return sphereDragRefined<decltype(t)>(re, 24, u, 20, 12, ct, coll, updBig, wallBig, 3);
-    });
-    r.add(tag, big.cd, clift, 0.03,
-          fmt::format("3 levels, D = 24 finest / 6 level-0 cells, box 20 D x 12 D x 12 D, blockage {:.2f} %, drift {:.1e}",
-                      100 * big.blockage, big.drift));
-    r.lines.push_back(fmt::format("large box, 3 levels: C_D={:.4f} (Clift {:.4f}), {:.3g} cell updates (uniform at D = 24: "
-                                  "{:.3g}), wall {:.1f} s, {:.1f} MLUPS", big.cd, clift, double(updBig),
-                                  std::pow(24.0, 3) * 20 * 12 * 12 * (ct * 24 / u), wallBig, big.mlups));
-    r.grid["C_D_large_box_3_levels"] = big.cd;
-    r.grid["wall_large_box_s"] = wallBig;
+    addLargeBox(r, opt, re, u, ct, coll, tag, clift);
   }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
