@@ -44,6 +44,12 @@ class ClosedMeshBody {
   }
 
  private:
+  /// inside_ over cls_ and solidCells_ from the row crossings (vertices P in lattice nodes).
+  void classifyInside(const TriangleMesh& mesh, const std::vector<Eigen::Vector3d>& P);
+  /// links_ from the outside nodes of the band to their inside neighbours.
+  void addLinks(const TriangleMesh& mesh, const std::vector<Eigen::Vector3d>& P, const RigidMotion& motion,
+                const LatticeFrame& frame, int bodyId);
+
   Band band_;  // nodes of the block near the body
   Band cls_;   // classified nodes: band_ plus one layer beyond the block where band_ touches it
   kernels::Box box_;

@@ -1,3 +1,4 @@
+// Implements: output/VtkImageLevels.hpp.
 #include "output/VtkImageLevels.hpp"
 #include <vtkAMRBox.h>
 #include <vtkAMRUtilities.h>
@@ -44,15 +45,10 @@ void check(const ImageLevel& lv, std::size_t l) {
   if (!lv.solid.empty() && lv.solid.size() != n) bad("solid flags need 1 byte per cell (or none)");
 }
 
-}  // namespace
-
-std::uintmax_t writeImageLevels(const std::string& path, const std::vector<ImageLevel>& levels, double time_s,
-                                const ImageWriteOptions& options) {
-  const fs::path target(path);
-  if (target.extension() != ".vthb") throw std::invalid_argument("writeImageLevels: " + path + " must end in .vthb");
-  if (levels.empty()) throw std::invalid_argument("writeImageLevels: no levels");
-  const int L = int(levels.size());
-  for (int l = 0; l < L; ++l) {
+/// Refuses levels that are not nested: each level's spacing half its parent's, made of whole
+/// parent cells inside the parent.
+void checkNesting(const std::vector<ImageLevel>& levels) {
+  for (int l = 0; l < int(levels.size()); ++l) {
     check(levels[l], l);
     if (l > 0) {
       const LevelSampling &c = levels[l - 1].sampling, &f = levels[l].sampling;
@@ -65,8 +61,12 @@ std::uintmax_t writeImageLevels(const std::string& path, const std::vector<Image
                                       " is not made of whole cells inside its parent");
     }
   }
+}
 
-  vtkNew<vtkOverlappingAMR> amr;
+/// One uniform grid per level with the cell arrays (viewed, not copied) and its AMR box.
+vtkSmartPointer<vtkOverlappingAMR> buildAmr(const std::vector<ImageLevel>& levels) {
+  const int L = int(levels.size());
+  auto amr = vtkSmartPointer<vtkOverlappingAMR>::New();
   std::vector<int> blocks(std::size_t(L), 1);
   amr->Initialize(L, blocks.data());
   const auto& s0 = levels[0].sampling;
@@ -95,8 +95,13 @@ std::uintmax_t writeImageLevels(const std::string& path, const std::vector<Image
     cd->SetActiveVectors("velocity");
     amr->SetDataSet(l, 0, g);
   }
+  return amr;
+}
+
+/// Blanks the cells covered by a finer level, hides the solid cells and stamps the time [s].
+void blankHideAndStamp(vtkOverlappingAMR* amr, const std::vector<ImageLevel>& levels, double time_s) {
   vtkAMRUtilities::BlankCells(amr);
-  for (int l = 0; l < L; ++l) {
+  for (int l = 0; l < int(levels.size()); ++l) {
     const ImageLevel& lv = levels[l];
     auto* g = vtkUniformGrid::SafeDownCast(amr->GetDataSet(l, 0));
     vtkUnsignedCharArray* ghost = g->GetCellGhostArray();
@@ -112,6 +117,18 @@ std::uintmax_t writeImageLevels(const std::string& path, const std::vector<Image
     t->InsertNextValue(time_s);
     g->GetFieldData()->AddArray(t);
   }
+}
+
+}  // namespace
+
+std::uintmax_t writeImageLevels(const std::string& path, const std::vector<ImageLevel>& levels, double time_s,
+                                const ImageWriteOptions& options) {
+  const fs::path target(path);
+  if (target.extension() != ".vthb") throw std::invalid_argument("writeImageLevels: " + path + " must end in .vthb");
+  if (levels.empty()) throw std::invalid_argument("writeImageLevels: no levels");
+  checkNesting(levels);
+  const auto amr = buildAmr(levels);
+  blankHideAndStamp(amr, levels, time_s);
 
   // write into a temporary directory beside the target, then publish blocks, then index
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");

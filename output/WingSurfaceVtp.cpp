@@ -8,6 +8,7 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <algorithm>
 #include <limits>
@@ -54,14 +55,14 @@ double WingSurface::area_m2() const {
   return a;
 }
 
-std::uintmax_t writeWingSurfaceVtp(const std::string& path, const WingSurface& wing, double time_s) {
-  if (!wing.pressureJump_Pa.empty() && wing.pressureJump_Pa.size() != wing.triangles.size())
-    throw std::invalid_argument("writeWingSurfaceVtp: pressure_jump needs one value per triangle");
+namespace {
+
+/// Points (the surface, then O and the hinge tip) and cells (O as a vertex, the hinge line,
+/// the surface triangles) of the wing, lattice frame [m].
+vtkSmartPointer<vtkPolyData> wingGeometry(const WingSurface& wing) {
   const auto pts = wing.latticePoints();
   const Eigen::Vector3d o = wing.pose.translation_m;
   const Eigen::Vector3d tip = wing.pose.toLattice(Eigen::Vector3d(0.0, wing.hingeLength_m, 0.0));
-  const Eigen::Vector3d n = wing.pose.rotation.col(0);
-
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   for (const auto& p : pts) points->InsertNextPoint(p[0], p[1], p[2]);
@@ -76,12 +77,17 @@ std::uintmax_t writeWingSurfaceVtp(const std::string& path, const WingSurface& w
     const vtkIdType ids[3] = {t[0], t[1], t[2]};
     polys->InsertNextCell(3, ids);
   }
-  vtkNew<vtkPolyData> pd;
+  auto pd = vtkSmartPointer<vtkPolyData>::New();
   pd->SetPoints(points);
   pd->SetVerts(verts);
   pd->SetLines(lines);
   pd->SetPolys(polys);
+  return pd;
+}
 
+/// Cell arrays "part" (0 O, 1 hinge, 2 surface) and "pressure_jump" [Pa] (NaN off the surface),
+/// the point array "normal" (body x) and the field "TimeValue" [s].
+void addWingArrays(vtkPolyData* pd, const WingSurface& wing, double time_s) {
   // cell order in vtkPolyData: verts, lines, polys
   vtkNew<vtkIntArray> part;
   part->SetName("part");
@@ -98,16 +104,25 @@ std::uintmax_t writeWingSurfaceVtp(const std::string& path, const WingSurface& w
     for (double v : wing.pressureJump_Pa) dp->InsertNextValue(v);
     pd->GetCellData()->AddArray(dp);
   }
+  const Eigen::Vector3d n = wing.pose.rotation.col(0);
   vtkNew<vtkDoubleArray> normal;
   normal->SetName("normal");
   normal->SetNumberOfComponents(3);
-  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) normal->InsertNextTuple3(n[0], n[1], n[2]);
+  for (vtkIdType i = 0; i < pd->GetNumberOfPoints(); ++i) normal->InsertNextTuple3(n[0], n[1], n[2]);
   pd->GetPointData()->AddArray(normal);
   vtkNew<vtkDoubleArray> t;
   t->SetName("TimeValue");
   t->InsertNextValue(time_s);
   pd->GetFieldData()->AddArray(t);
+}
 
+}  // namespace
+
+std::uintmax_t writeWingSurfaceVtp(const std::string& path, const WingSurface& wing, double time_s) {
+  if (!wing.pressureJump_Pa.empty() && wing.pressureJump_Pa.size() != wing.triangles.size())
+    throw std::invalid_argument("writeWingSurfaceVtp: pressure_jump needs one value per triangle");
+  const auto pd = wingGeometry(wing);
+  addWingArrays(pd, wing, time_s);
   return writeAtomically(path, [&](const std::string& tmp) {
     vtkNew<vtkXMLPolyDataWriter> w;
     w->SetInputData(pd);
