@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Plots of one `wingbeat run` directory (MODEL.md quantities, plotted in engineering units).
 
-Implements: the run plots of issue 6. Reads DIR/timeseries.csv (columns name_unit, SI:
+Implements: the run plots. Reads DIR/timeseries.csv (columns name_unit, SI:
 t_s, phi_rad, ..., P_hg_W) and, when present, DIR/summary.json (frequency_Hz, periods_averaged,
 mean_lift_uN, backend) or DIR/case.toml (kinematics.frequency). Writes DIR/plots/:
   pitch.png   theta(t) and phi(t) [deg], phiDot [rad/s] on a twin axis

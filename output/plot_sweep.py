@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Plots of a `wingbeat sweep` directory: the pitch amplitude and the mean lift against k_h.
 
-Implements: the sweep plots of issue 6 (the parametric study of BENCHMARK_WING.md: k_h in
+Implements: the sweep plots (the parametric study of BENCHMARK_WING.md: k_h in
 1-5 uN m/rad at 100 and 120 Hz, Eristalis-like vs honeybee-like planform). Reads SWEEPDIR/sweep.csv
 (columns: the swept keys, then mean_lift_uN, theta_max_deg, theta_min_deg, mean_power_mW,
 theta_phase_deg, cop_y_hat, cop_z_hat, cop_y_hat_loaded, cop_z_hat_loaded, status, dir) and

@@ -10,7 +10,7 @@
 //    row kernel (its y/z sources are all plain neighbours, its row ends take the x face rule).
 // Per cell the same arithmetic as the bulk kernel and WallStreamCollide, so the same values. Faces with a velocity
 // profile, and device back-ends, keep the scalar kernel over every face cell.
-// Units: lattice. Test: tests/kernels/test_WallBoundary.cpp (through UniformLattice)
+// Units: lattice. Test: tests/kernels/test_FaceStep.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <string>

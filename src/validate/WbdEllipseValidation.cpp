@@ -12,18 +12,14 @@
 // Coefficients: the cycle means of lift F_y and of the drag -F_x sign(x') (opposing the
 // motion) over whole periods after the first, normalised by the peak quasi-steady dynamic
 // pressure, (1/2) rho u_max^2 c s (s: span), as VALIDATION.md C.9 states ("normalised by the
-// peak quasi-steady force"). The paper's own text could not be consulted here, so this reading
-// is not verified against it; the values normalised with u_rms = u_max / sqrt 2 instead (twice
-// as large) are printed too. With u_max, the quasi-steady model they fit (C_L = 1.2 sin 2a,
-// C_D = 1.4 - cos 2a) gives cycle means 0.563 / 0.811 (phi = 0) and 0.418 / 0.936
-// (phi = 45 deg). References (their 2-D computation): mean C_L = 0.82, mean C_D = 1.44 for
-// symmetric rotation (phi = 0; experiment 0.86 / 1.34); advanced rotation (phi = +45 deg)
-// raises C_L to about 0.93. Target: mean C_L within 25 %.
-// Numerical convergence of the symmetric case (float, 4 periods, measured): c = 20 cells
-// 0.700 / 1.203 (mean C_L / C_D), c = 30 cells 0.701 / 1.192; the domain 1.6 times larger in
-// x and y (c = 20) 0.679 / 1.169. The remaining -15 % / -17 % against their 2-D CFD is thus not
-// grid or box error here: it lies in the plate-for-ellipse substitution or in the
-// normalisation reading above.
+// peak quasi-steady force"; this reading is not checked against the paper's text). The values
+// normalised with u_rms = u_max / sqrt 2 instead (twice as large) are printed too. With u_max,
+// the quasi-steady model they fit (C_L = 1.2 sin 2a, C_D = 1.4 - cos 2a) gives cycle means
+// 0.563 / 0.811 (phi = 0) and 0.418 / 0.936 (phi = 45 deg). References (their 2-D
+// computation): mean C_L = 0.82, mean C_D = 1.44 for symmetric rotation (phi = 0; experiment
+// 0.86 / 1.34); advanced rotation (phi = +45 deg) raises C_L to about 0.93. Target: mean C_L
+// within 25 %.
+// Measured coefficients, with their grid and box convergence: docs/RESULTS.md.
 // Outer faces: zero-gradient outflow on x and y behind an absorbing layer 2 c thick
 // (kernels/boundary/Sponge.hpp through UniformBodyFlow::setSponge; without it the wake leaving
 // through the outflow faces destabilises the run within three periods); domain 13.5 c x 15 c
@@ -50,6 +46,27 @@ struct HoverResult {
   int nx = 0, ny = 0, nz = 0;
 };
 
+/// The kinematics of Wang, Birch & Dickinson [m, rad/s, rad]: x = (A0/2) cos(w t),
+/// alpha = alpha0 + beta sin(w t + phi).
+struct HoverKinematics {
+  double A0, w, alpha0, beta, phi;
+};
+
+/// The plate of chord c [m], reaching halfSpan [m] either side of the stroke centre O along z.
+BodySpec hoveringPlate(const HoverKinematics& k, double c, double halfSpan, const Eigen::Vector3d& O) {
+  std::vector<geometry::Point2> outline = {{-0.5 * c, -halfSpan}, {0.5 * c, -halfSpan}, {0.5 * c, halfSpan},
+                                           {-0.5 * c, halfSpan}};
+  const double A0 = k.A0, w = k.w, alpha0 = k.alpha0, beta = k.beta, phi = k.phi;
+  return BodySpec{geometry::Shape::plate(outline), [=](double t) {
+                    const double x = 0.5 * A0 * std::cos(w * t), xdot = -0.5 * A0 * w * std::sin(w * t);
+                    const double a = alpha0 + beta * std::sin(w * t + phi), adot = beta * w * std::cos(w * t + phi);
+                    // chord (body y) at angle a from +x: R = Rz(a - 90 deg)
+                    const geometry::Pose p =
+                        geometry::Pose::fromEulerZYX(a - 0.5 * kPi, 0.0, 0.0, O + Eigen::Vector3d(x, 0, 0));
+                    return geometry::RigidMotion(p, Eigen::Vector3d(xdot, 0, 0), Eigen::Vector3d(0, 0, adot));
+                  }};
+}
+
 /// chordCells: c / dx; uMaxLu: u_max in lattice units; phiDeg: rotation phase; periods run,
 /// the first one not averaged.
 template <class T>
@@ -73,16 +90,8 @@ HoverResult hover(int chordCells, int spanCells, double uMaxLu, double phiDeg, i
   const Eigen::Vector3d O(0.5 * nx * dx + 0.23 * dx, (ny - 6.25 * chordCells) * dx + 0.37 * dx,
                           0.5 * (spanCells - 1) * dx);
   const double halfSpan = 0.5 * spanCells * dx + 2.0 * dx;  // past both periodic faces
-  std::vector<geometry::Point2> outline = {{-0.5 * c, -halfSpan}, {0.5 * c, -halfSpan}, {0.5 * c, halfSpan},
-                                           {-0.5 * c, halfSpan}};
   const double w = 2.0 * kPi * f;
-  BodySpec wing{geometry::Shape::plate(outline), [=](double t) {
-                  const double x = 0.5 * A0 * std::cos(w * t), xdot = -0.5 * A0 * w * std::sin(w * t);
-                  const double a = alpha0 + beta * std::sin(w * t + phi), adot = beta * w * std::cos(w * t + phi);
-                  // chord (body y) at angle a from +x: R = Rz(a - 90 deg)
-                  const geometry::Pose p = geometry::Pose::fromEulerZYX(a - 0.5 * kPi, 0.0, 0.0, O + Eigen::Vector3d(x, 0, 0));
-                  return geometry::RigidMotion(p, Eigen::Vector3d(xdot, 0, 0), Eigen::Vector3d(0, 0, adot));
-                }};
+  const BodySpec wing = hoveringPlate(HoverKinematics{A0, w, alpha0, beta, phi}, c, halfSpan, O);
   kernels::FaceSet faces;
   for (int fc = 0; fc < 4; ++fc) faces.kind[fc] = kernels::FaceKind::Outflow;
   UniformBodyFlow<T, Exec> flow(frame, faces, coll, tau, rho, {wing});

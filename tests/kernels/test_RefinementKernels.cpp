@@ -1,4 +1,4 @@
-// Tests: kernels/refinement/LevelScaling.hpp, InterfaceKernels.hpp, RescaledInterface.hpp,
+// Tests: kernels/refinement/LevelScaling.hpp, RohdeInterface.hpp, LagravaInterface.hpp,
 // GridHierarchy.hpp — tau rescaling keeps the physical viscosity; explosion and coalescence
 // conserve mass exactly; Rohde hierarchy steps (2 and 3 levels, random non-equilibrium
 // states) conserve mass and momentum to round-off; the rescaled transfers are exact for
@@ -308,7 +308,7 @@ struct Quadratic {
 
 }  // namespace
 
-// The Hermite rescaling (RescaledInterface.hpp) changes only Pi^neq, by the factor asked.
+// The Hermite rescaling (LagravaInterface.hpp) changes only Pi^neq, by the factor asked.
 TEST(RefinementKernels, HermiteRescalingKeepsMassMomentumAndScalesStress) {
   std::mt19937 gen(11);
   std::uniform_real_distribution<double> d(-1e-2, 1e-2);
