@@ -67,6 +67,38 @@ BodySpec hoveringPlate(const HoverKinematics& k, double c, double halfSpan, cons
                   }};
 }
 
+/// Sums of lift F_y and drag -F_x sign(x') [N]: over the first period, and over the others
+/// with their count; wall time of the march [s].
+struct HoverSums {
+  double sumL = 0, sumD = 0, sumLFirst = 0, wall_s = 0;
+  std::int64_t n = 0;
+};
+
+template <class T>
+HoverSums march(UniformBodyFlow<T, Exec>& flow, const HoverKinematics& k, std::int64_t steps, std::int64_t perPeriod) {
+  const double A0 = k.A0, w = k.w;
+  HoverSums m;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::int64_t s = 0; s < steps; ++s) {
+    const double t = flow.time_s();
+    flow.step();  // loads at t
+    const Eigen::Vector3d F = flow.loads()[0].force_N;
+    if (!F.allFinite()) throw std::runtime_error("wbd-ellipse diverged");
+    const double xdot = -0.5 * A0 * w * std::sin(w * t);
+    const double L = F[1], D = xdot > 0 ? -F[0] : (xdot < 0 ? F[0] : 0.0);
+    if (s < perPeriod) {
+      m.sumLFirst += L;
+    } else {
+      m.sumL += L;
+      m.sumD += D;
+      ++m.n;
+    }
+  }
+  flow.lattice().fence();
+  m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return m;
+}
+
 /// chordCells: c / dx; uMaxLu: u_max in lattice units; phiDeg: rotation phase; periods run,
 /// the first one not averaged.
 template <class T>
@@ -91,7 +123,8 @@ HoverResult hover(int chordCells, int spanCells, double uMaxLu, double phiDeg, i
                           0.5 * (spanCells - 1) * dx);
   const double halfSpan = 0.5 * spanCells * dx + 2.0 * dx;  // past both periodic faces
   const double w = 2.0 * kPi * f;
-  const BodySpec wing = hoveringPlate(HoverKinematics{A0, w, alpha0, beta, phi}, c, halfSpan, O);
+  const HoverKinematics kin{A0, w, alpha0, beta, phi};
+  const BodySpec wing = hoveringPlate(kin, c, halfSpan, O);
   kernels::FaceSet faces;
   for (int fc = 0; fc < 4; ++fc) faces.kind[fc] = kernels::FaceKind::Outflow;
   UniformBodyFlow<T, Exec> flow(frame, faces, coll, tau, rho, {wing});
@@ -103,30 +136,11 @@ HoverResult hover(int chordCells, int spanCells, double uMaxLu, double phiDeg, i
   const double span = spanCells * dx;
   const double q = 0.5 * rho * uMax * uMax * c * span;  // (1/2) rho u_max^2 c s
   const std::int64_t steps = perPeriod * periods;
-  double sumL = 0, sumD = 0, sumLFirst = 0;
-  std::int64_t n = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (std::int64_t s = 0; s < steps; ++s) {
-    const double t = flow.time_s();
-    flow.step();  // loads at t
-    const Eigen::Vector3d F = flow.loads()[0].force_N;
-    if (!F.allFinite()) throw std::runtime_error("wbd-ellipse diverged");
-    const double xdot = -0.5 * A0 * w * std::sin(w * t);
-    const double L = F[1], D = xdot > 0 ? -F[0] : (xdot < 0 ? F[0] : 0.0);
-    if (s < perPeriod) {
-      sumLFirst += L;
-    } else {
-      sumL += L;
-      sumD += D;
-      ++n;
-    }
-  }
-  flow.lattice().fence();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const HoverSums m = march(flow, kin, steps, perPeriod);
   HoverResult r;
-  r.cl = sumL / double(n) / q;
-  r.cd = sumD / double(n) / q;
-  r.clFirst = sumLFirst / double(perPeriod) / q;
+  r.cl = m.sumL / double(m.n) / q;
+  r.cd = m.sumD / double(m.n) / q;
+  r.clFirst = m.sumLFirst / double(perPeriod) / q;
   r.tau = tau;
   r.steps = steps;
   r.stepsPerPeriod = perPeriod;
@@ -134,7 +148,7 @@ HoverResult hover(int chordCells, int spanCells, double uMaxLu, double phiDeg, i
   r.ny = ny;
   r.nz = spanCells;
   r.cells = frame.box.cells();
-  r.mlups = double(r.cells) * double(steps) / wall / 1e6;
+  r.mlups = double(r.cells) * double(steps) / m.wall_s / 1e6;
   return r;
 }
 
