@@ -12,18 +12,14 @@
 // Coefficients: the cycle means of lift F_y and of the drag -F_x sign(x') (opposing the
 // motion) over whole periods after the first, normalised by the peak quasi-steady dynamic
 // pressure, (1/2) rho u_max^2 c s (s: span), as VALIDATION.md C.9 states ("normalised by the
-// peak quasi-steady force"). The paper's own text could not be consulted here, so this reading
-// is not verified against it; the values normalised with u_rms = u_max / sqrt 2 instead (twice
-// as large) are printed too. With u_max, the quasi-steady model they fit (C_L = 1.2 sin 2a,
-// C_D = 1.4 - cos 2a) gives cycle means 0.563 / 0.811 (phi = 0) and 0.418 / 0.936
-// (phi = 45 deg). References (their 2-D computation): mean C_L = 0.82, mean C_D = 1.44 for
-// symmetric rotation (phi = 0; experiment 0.86 / 1.34); advanced rotation (phi = +45 deg)
-// raises C_L to about 0.93. Target: mean C_L within 25 %.
-// Numerical convergence of the symmetric case (float, 4 periods, measured): c = 20 cells
-// 0.700 / 1.203 (mean C_L / C_D), c = 30 cells 0.701 / 1.192; the domain 1.6 times larger in
-// x and y (c = 20) 0.679 / 1.169. The remaining -15 % / -17 % against their 2-D CFD is thus not
-// grid or box error here: it lies in the plate-for-ellipse substitution or in the
-// normalisation reading above.
+// peak quasi-steady force"; this reading is not checked against the paper's text). The values
+// normalised with u_rms = u_max / sqrt 2 instead (twice as large) are printed too. With u_max,
+// the quasi-steady model they fit (C_L = 1.2 sin 2a, C_D = 1.4 - cos 2a) gives cycle means
+// 0.563 / 0.811 (phi = 0) and 0.418 / 0.936 (phi = 45 deg). References (their 2-D
+// computation): mean C_L = 0.82, mean C_D = 1.44 for symmetric rotation (phi = 0; experiment
+// 0.86 / 1.34); advanced rotation (phi = +45 deg) raises C_L to about 0.93. Target: mean C_L
+// within 25 %.
+// Measured coefficients, with their grid and box convergence: docs/RESULTS.md.
 // Outer faces: zero-gradient outflow on x and y behind an absorbing layer 2 c thick
 // (kernels/boundary/Sponge.hpp through UniformBodyFlow::setSponge; without it the wake leaving
 // through the outflow faces destabilises the run within three periods); domain 13.5 c x 15 c
@@ -50,6 +46,59 @@ struct HoverResult {
   int nx = 0, ny = 0, nz = 0;
 };
 
+/// The kinematics of Wang, Birch & Dickinson [m, rad/s, rad]: x = (A0/2) cos(w t),
+/// alpha = alpha0 + beta sin(w t + phi).
+struct HoverKinematics {
+  double A0, w, alpha0, beta, phi;
+};
+
+/// The plate of chord c [m], reaching halfSpan [m] either side of the stroke centre O along z.
+BodySpec hoveringPlate(const HoverKinematics& k, double c, double halfSpan, const Eigen::Vector3d& O) {
+  std::vector<geometry::Point2> outline = {{-0.5 * c, -halfSpan}, {0.5 * c, -halfSpan}, {0.5 * c, halfSpan},
+                                           {-0.5 * c, halfSpan}};
+  const double A0 = k.A0, w = k.w, alpha0 = k.alpha0, beta = k.beta, phi = k.phi;
+  return BodySpec{geometry::Shape::plate(outline), [=](double t) {
+                    const double x = 0.5 * A0 * std::cos(w * t), xdot = -0.5 * A0 * w * std::sin(w * t);
+                    const double a = alpha0 + beta * std::sin(w * t + phi), adot = beta * w * std::cos(w * t + phi);
+                    // chord (body y) at angle a from +x: R = Rz(a - 90 deg)
+                    const geometry::Pose p =
+                        geometry::Pose::fromEulerZYX(a - 0.5 * kPi, 0.0, 0.0, O + Eigen::Vector3d(x, 0, 0));
+                    return geometry::RigidMotion(p, Eigen::Vector3d(xdot, 0, 0), Eigen::Vector3d(0, 0, adot));
+                  }};
+}
+
+/// Sums of lift F_y and drag -F_x sign(x') [N]: over the first period, and over the others
+/// with their count; wall time of the march [s].
+struct HoverSums {
+  double sumL = 0, sumD = 0, sumLFirst = 0, wall_s = 0;
+  std::int64_t n = 0;
+};
+
+template <class T>
+HoverSums march(UniformBodyFlow<T, Exec>& flow, const HoverKinematics& k, std::int64_t steps, std::int64_t perPeriod) {
+  const double A0 = k.A0, w = k.w;
+  HoverSums m;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (std::int64_t s = 0; s < steps; ++s) {
+    const double t = flow.time_s();
+    flow.step();  // loads at t
+    const Eigen::Vector3d F = flow.loads()[0].force_N;
+    if (!F.allFinite()) throw std::runtime_error("wbd-ellipse diverged");
+    const double xdot = -0.5 * A0 * w * std::sin(w * t);
+    const double L = F[1], D = xdot > 0 ? -F[0] : (xdot < 0 ? F[0] : 0.0);
+    if (s < perPeriod) {
+      m.sumLFirst += L;
+    } else {
+      m.sumL += L;
+      m.sumD += D;
+      ++m.n;
+    }
+  }
+  flow.lattice().fence();
+  m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return m;
+}
+
 /// chordCells: c / dx; uMaxLu: u_max in lattice units; phiDeg: rotation phase; periods run,
 /// the first one not averaged.
 template <class T>
@@ -73,16 +122,9 @@ HoverResult hover(int chordCells, int spanCells, double uMaxLu, double phiDeg, i
   const Eigen::Vector3d O(0.5 * nx * dx + 0.23 * dx, (ny - 6.25 * chordCells) * dx + 0.37 * dx,
                           0.5 * (spanCells - 1) * dx);
   const double halfSpan = 0.5 * spanCells * dx + 2.0 * dx;  // past both periodic faces
-  std::vector<geometry::Point2> outline = {{-0.5 * c, -halfSpan}, {0.5 * c, -halfSpan}, {0.5 * c, halfSpan},
-                                           {-0.5 * c, halfSpan}};
   const double w = 2.0 * kPi * f;
-  BodySpec wing{geometry::Shape::plate(outline), [=](double t) {
-                  const double x = 0.5 * A0 * std::cos(w * t), xdot = -0.5 * A0 * w * std::sin(w * t);
-                  const double a = alpha0 + beta * std::sin(w * t + phi), adot = beta * w * std::cos(w * t + phi);
-                  // chord (body y) at angle a from +x: R = Rz(a - 90 deg)
-                  const geometry::Pose p = geometry::Pose::fromEulerZYX(a - 0.5 * kPi, 0.0, 0.0, O + Eigen::Vector3d(x, 0, 0));
-                  return geometry::RigidMotion(p, Eigen::Vector3d(xdot, 0, 0), Eigen::Vector3d(0, 0, adot));
-                }};
+  const HoverKinematics kin{A0, w, alpha0, beta, phi};
+  const BodySpec wing = hoveringPlate(kin, c, halfSpan, O);
   kernels::FaceSet faces;
   for (int fc = 0; fc < 4; ++fc) faces.kind[fc] = kernels::FaceKind::Outflow;
   UniformBodyFlow<T, Exec> flow(frame, faces, coll, tau, rho, {wing});
@@ -94,30 +136,11 @@ HoverResult hover(int chordCells, int spanCells, double uMaxLu, double phiDeg, i
   const double span = spanCells * dx;
   const double q = 0.5 * rho * uMax * uMax * c * span;  // (1/2) rho u_max^2 c s
   const std::int64_t steps = perPeriod * periods;
-  double sumL = 0, sumD = 0, sumLFirst = 0;
-  std::int64_t n = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (std::int64_t s = 0; s < steps; ++s) {
-    const double t = flow.time_s();
-    flow.step();  // loads at t
-    const Eigen::Vector3d F = flow.loads()[0].force_N;
-    if (!F.allFinite()) throw std::runtime_error("wbd-ellipse diverged");
-    const double xdot = -0.5 * A0 * w * std::sin(w * t);
-    const double L = F[1], D = xdot > 0 ? -F[0] : (xdot < 0 ? F[0] : 0.0);
-    if (s < perPeriod) {
-      sumLFirst += L;
-    } else {
-      sumL += L;
-      sumD += D;
-      ++n;
-    }
-  }
-  flow.lattice().fence();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const HoverSums m = march(flow, kin, steps, perPeriod);
   HoverResult r;
-  r.cl = sumL / double(n) / q;
-  r.cd = sumD / double(n) / q;
-  r.clFirst = sumLFirst / double(perPeriod) / q;
+  r.cl = m.sumL / double(m.n) / q;
+  r.cd = m.sumD / double(m.n) / q;
+  r.clFirst = m.sumLFirst / double(perPeriod) / q;
   r.tau = tau;
   r.steps = steps;
   r.stepsPerPeriod = perPeriod;
@@ -125,7 +148,7 @@ HoverResult hover(int chordCells, int spanCells, double uMaxLu, double phiDeg, i
   r.ny = ny;
   r.nz = spanCells;
   r.cells = frame.box.cells();
-  r.mlups = double(r.cells) * double(steps) / wall / 1e6;
+  r.mlups = double(r.cells) * double(steps) / m.wall_s / 1e6;
   return r;
 }
 
