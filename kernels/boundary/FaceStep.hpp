@@ -18,6 +18,7 @@
 #include <vector>
 #include "kernels/stream/StreamCollide.hpp"
 #include "kernels/boundary/FaceBoundary.hpp"
+#include "kernels/lattice/DeviceIndexList.hpp"
 
 namespace wingbeat::kernels {
 
@@ -121,7 +122,7 @@ class FaceStep {
 #endif
     count_ = std::int64_t(all.size());
     if (!split_) {
-      cells_ = toDevice("wingbeat::wallCells", all);
+      cells_ = toDevice<mem_space>("wingbeat::wallCells", all);
       return;
     }
     bool w[6];
@@ -133,8 +134,8 @@ class FaceStep {
         const bool onFace = (w[2] && y == 0) || (w[3] && y == b.ny - 1) || (w[4] && z == 0) || (w[5] && z == b.nz - 1);
         (onFace ? faceRows : interior).push_back(y + b.ny * z);
       }
-    rows_ = toDevice("wingbeat::wallRows", faceRows);
-    interior_ = toDevice("wingbeat::interiorRows", interior);
+    rows_ = toDevice<mem_space>("wingbeat::wallRows", faceRows);
+    interior_ = toDevice<mem_space>("wingbeat::interiorRows", interior);
   }
 
   std::int64_t cellCount() const { return count_; }
@@ -196,14 +197,6 @@ class FaceStep {
                            Kokkos::RangePolicy<ExecSpace>(space, 0, rows.extent(0)), r);
     }
 #endif
-  }
-
-  static IndexView toDevice(const std::string& label, const std::vector<int>& host) {
-    IndexView v(label, host.size());
-    auto h = Kokkos::create_mirror_view(v);
-    for (std::size_t i = 0; i < host.size(); ++i) h(i) = host[i];
-    Kokkos::deep_copy(v, h);
-    return v;
   }
 
   Box box_;

@@ -26,6 +26,7 @@
 #include <string>
 #include <utility>
 #include <vector>
+#include "kernels/lattice/DeviceIndexList.hpp"
 #include "kernels/lattice/Macroscopic.hpp"
 #include "kernels/stream/StreamCollide.hpp"
 #include "kernels/boundary/FaceBoundary.hpp"
@@ -111,7 +112,7 @@ class GridHierarchy {
       if (l > 0) {
         for (int a = 0; a < 3; ++a)
           v.origin0[a] = levels_[l - 1].origin0[a] + std::ldexp(double(lb.origin[a]), -(l - 1));
-        v.ghost = toDevice("wingbeat::refinement::ghostCells", ghostCells(v.block));
+        v.ghost = toDevice<mem_space>("wingbeat::refinement::ghostCells", ghostCells(v.block));
         v.outerGhosts = outerGhostCount(v.block);
       }
     }
@@ -122,7 +123,7 @@ class GridHierarchy {
         v.nest.nc[a] = spec.levels[l + 1].n[a] / 2;
       }
       if (rohde()) {
-        v.ring = toDevice("wingbeat::refinement::ringCells", ringCells(v.block, v.nest));
+        v.ring = toDevice<mem_space>("wingbeat::refinement::ringCells", ringCells(v.block, v.nest));
       } else {
         for (int k = l; k <= l + 1; ++k)
           if (std::abs(levels_[k].tau - 1.0) < 0.02)
@@ -131,10 +132,10 @@ class GridHierarchy {
                                         "; the rescaled interface needs |tau - 1| >= 0.02 on both sides (a rate-1 "
                                         "collision erases the non-equilibrium); change tau or use interface = rohde");
         v.neqScale = neqScaleCoarseToFine(v.tau, levels_[l + 1].tau);
-        v.parents = toDevice("wingbeat::refinement::ringParents", ringParents(v.block, v.nest));
+        v.parents = toDevice<mem_space>("wingbeat::refinement::ringParents", ringParents(v.block, v.nest));
       }
     }
-    levels_[0].walls = toDevice("wingbeat::refinement::wallCells", wallCells(levels_[0].block, spec.faces));
+    levels_[0].walls = toDevice<mem_space>("wingbeat::refinement::wallCells", wallCells(levels_[0].block, spec.faces));
     faceStep_ = FaceStep<T, ExecSpace>(levels_[0].block, spec.faces, FaceProfiles<T, mem_space>::make(levels_[0].block, spec.faces));
     sponge_ = makeSpongeProfile<T, mem_space>(levels_[0].block, spec.faces, spec.sponge);
     if (rohde())
@@ -309,14 +310,6 @@ class GridHierarchy {
     IndexView walls;    // level 0 wall-face cells
   };
 
-  static IndexView toDevice(const std::string& label, const std::vector<int>& host) {
-    IndexView v(label, host.size());
-    auto h = Kokkos::create_mirror_view(v);
-    for (std::size_t i = 0; i < host.size(); ++i) h(i) = host[i];
-    Kokkos::deep_copy(v, h);
-    return v;
-  }
-
   bool rohde() const { return spec_.interface == InterfaceScheme::Rohde; }
 
   /// One entry of the linearised sub-cycling order: explode level -> level+1 (for its
@@ -368,8 +361,9 @@ class GridHierarchy {
                          Kokkos::RangePolicy<ExecSpace>(space_, 0, v.parents.extent(0)), ex);
   }
   /// Covered cells of level l (its current state a) from level l+1's current state.
-  /// Rescaled: point values (RestrictPoint, via the plain means in l's b, free then) with
-  /// the non-equilibrium scaled by 1 / s_cf. Rohde: plain means into `into` (output only).
+  /// Rescaled: the means with the non-equilibrium scaled by 1 / s_cf into l's b (free then;
+  /// RestrictLanes, 8 cells of an x-row per work item), then point values (RestrictPoint).
+  /// Rohde: plain means into `into` (output only).
   void restrict(int l, field_type* into = nullptr) {
     kernels::PhaseScope timed(kernels::Phase::Restrict);
     Level& v = levels_[l];
@@ -379,10 +373,16 @@ class GridHierarchy {
     // x fastest: the children of neighbouring work items are contiguous in the fine field
     const auto covered = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left>>(space_, {lo[0], lo[1], lo[2]},
                                                                             {lo[0] + nc[0], lo[1] + nc[1], lo[2] + nc[2]});
-    field_type& means = rohde() ? (into ? *into : v.a) : v.b;
-    Kokkos::parallel_for("wingbeat::refinement::Restrict", covered,
-                         Restrict<T, mem_space>{f.a.f, means.f, v.block, f.block, v.nest, T(rohde() ? 1.0 : 1.0 / v.neqScale)});
-    if (rohde()) return;
+    if (rohde()) {
+      Kokkos::parallel_for("wingbeat::refinement::Restrict", covered,
+                           Restrict<T, mem_space>{f.a.f, (into ? *into : v.a).f, v.block, f.block, v.nest, T(1)});
+      return;
+    }
+    using Lanes = RestrictLanes<T, mem_space>;
+    Kokkos::parallel_for("wingbeat::refinement::RestrictLanes",
+                         Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left>>(
+                             space_, {0, lo[1], lo[2]}, {Lanes::chunks(v.nest), lo[1] + nc[1], lo[2] + nc[2]}),
+                         Lanes{f.a.f, v.b.f, v.block, f.block, v.nest, T(1.0 / v.neqScale)});
     Kokkos::parallel_for("wingbeat::refinement::RestrictPoint", covered,
                          RestrictPoint<T, mem_space>{v.b.f, v.a.f, v.block, v.nest});
   }

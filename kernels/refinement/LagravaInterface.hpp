@@ -33,7 +33,7 @@
 // refinement-taylor-green`), not to round-off as with Rohde's volumetric scheme. s_cf is
 // singular where tau_c = 1 (a coarse BGK/cumulant step with omega = 1 erases f^neq) and zero
 // where tau_f = 1: GridHierarchy refuses levels with |tau - 1| < 0.02 on either side.
-// Units: lattice. Test: tests/kernels/test_RefinementKernels.cpp,
+// Units: lattice. Test: tests/kernels/test_RefinementKernels.cpp, tests/kernels/test_InterfaceLanes.cpp,
 // tests/validation/test_RefinementTaylorGreen.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
@@ -41,6 +41,8 @@
 #include "kernels/lattice/D3Q27.hpp"
 #include "kernels/lattice/PdfField.hpp"
 #include "kernels/lattice/Unroll.hpp"
+#include "kernels/refinement/HermiteLanes.hpp"
+#include "kernels/refinement/QuadraticChildWeights.hpp"
 #include "kernels/refinement/RohdeInterface.hpp"
 
 namespace wingbeat::kernels::refinement {
@@ -114,6 +116,45 @@ struct Restrict {
   }
 };
 
+/// Step 1, first pass of the rescaled scheme: Restrict on up to W = 8 consecutive covered
+/// cells of one x-row per work item (operator()(chunk, y, z)), lane l = cell lo[0] + W chunk + l.
+/// The means are taken per lane as in Restrict; the Hermite rescaling, the costly part, then
+/// runs over the W lanes (scaleHermiteNonEquilibriumLanes, vector loops on CPUs). Lanes past
+/// the row's end repeat its last cell and are not written. Equal to Restrict to round-off
+/// (test: tests/kernels/test_InterfaceLanes.cpp).
+template <class T, class MemSpace>
+struct RestrictLanes {
+  using view_type = typename PdfField<T, MemSpace>::view_type;
+  static constexpr int W = 8;
+  view_type fine, coarse;
+  Box coarseBox, fineBox;
+  Nest nest;
+  T scale = 1;
+  /// Work items along x: ceil(nc[0] / W).
+  static int chunks(const Nest& nest) { return (nest.nc[0] + W - 1) / W; }
+  KOKKOS_INLINE_FUNCTION void operator()(int chunk, int y, int z) const {
+    const int x0 = nest.lo[0] + W * chunk;
+    const int count = nest.lo[0] + nest.nc[0] - x0 < W ? nest.lo[0] + nest.nc[0] - x0 : W;
+    const int by = nest.firstChild(y, 1), bz = nest.firstChild(z, 2);
+    int child[W];  // fine index of each lane's first child
+    for (int l = 0; l < W; ++l) child[l] = fineBox.index(nest.firstChild(x0 + (l < count ? l : count - 1), 0), by, bz);
+    const int sy = fineBox.nx, sz = fineBox.nx * fineBox.ny;
+    T f[27][W];
+    for (int l = 0; l < W; ++l)
+      for (int n = 0; n < 27; ++n) {
+        T s = T(0);
+        for (int dz = 0; dz < 2; ++dz)
+          for (int dy = 0; dy < 2; ++dy)
+            for (int dx = 0; dx < 2; ++dx) s += fine(child[l] + dx + dy * sy + dz * sz, n);
+        f[n][l] = T(0.125) * s;
+      }
+    if (scale != T(1)) scaleHermiteNonEquilibriumLanes<T, W>(f, scale);
+    const int c0 = coarseBox.index(x0, y, z);
+    for (int n = 0; n < 27; ++n)
+      for (int l = 0; l < count; ++l) coarse(c0 + l, n) = f[n][l];
+  }
+};
+
 /// Step 1, second pass: covered coarse cell X as a point value, f(X) = mean(X) - (1/32)
 /// sum_a (f(X+e_a) - 2 mean(X) + f(X-e_a)) (the mean of 8 children at +-1/4 is the centre
 /// value plus (1/32) lap f, third-order correction), neighbours from `mean` (first pass,
@@ -184,67 +225,49 @@ inline std::vector<int> ringParents(const Box& coarse, const Nest& nest) {
   return out;
 }
 
-/// The quadratic profile of quadraticProfile() with its central differences about one parent
-/// taken once, so that the 8 children at offsets (+-1/4)^3 share them (same arithmetic per
-/// child, so the same values as quadraticProfile()).
-template <class T>
-struct QuadraticStencil {
-  T f0, gx, gy, gz, lx, ly, lz, hxy, hxz, hyz;
-  template <class V>
-  KOKKOS_INLINE_FUNCTION QuadraticStencil(const V& v, const Box& b, int px, int py, int pz, int n) {
-    const auto at = [&](int dx, int dy, int dz) -> T { return v(b.index(px + dx, py + dy, pz + dz), n); };
-    f0 = at(0, 0, 0);
-    const T xp = at(1, 0, 0), xm = at(-1, 0, 0), yp = at(0, 1, 0), ym = at(0, -1, 0), zp = at(0, 0, 1), zm = at(0, 0, -1);
-    gx = xp - xm, gy = yp - ym, gz = zp - zm;
-    lx = xp - T(2) * f0 + xm, ly = yp - T(2) * f0 + ym, lz = zp - T(2) * f0 + zm;
-    hxy = T(0.25) * (at(1, 1, 0) - at(1, -1, 0) - at(-1, 1, 0) + at(-1, -1, 0));
-    hxz = T(0.25) * (at(1, 0, 1) - at(1, 0, -1) - at(-1, 0, 1) + at(-1, 0, -1));
-    hyz = T(0.25) * (at(0, 1, 1) - at(0, 1, -1) - at(0, -1, 1) + at(0, -1, -1));
-  }
-  KOKKOS_INLINE_FUNCTION T at(T ox, T oy, T oz) const {
-    return f0 + T(0.5) * (ox * gx + oy * gy + oz * gz) + T(0.5) * (ox * ox * lx + oy * oy * ly + oz * oz * lz) +
-           ox * oy * hxy + ox * oz * hxz + oy * oz * hyz;
-  }
-};
-
 /// Step 3: rebuild every fine ghost cell from the coarse post-collision states `now` (t) and
 /// `next` (t+1), blended (1 - theta) now + theta next (linear in time), the quadratic profile
 /// in space (third order), then the Hermite non-equilibrium scaled by `scale` = s_cf. One work
-/// item per ring parent (ringParents()): its stencil is read once for its 8 children.
+/// item per ring parent (ringParents()): its 19 stencil cells are located once; per direction
+/// the stencil values are blended in time (the profile is linear, so this equals blending the
+/// two profiles) and mapped to the 8 children by the constant table of QuadraticChildWeights.
+/// The children are the inner, contiguous index (f[27][8]), so the profile and the rescaling
+/// (scaleHermiteNonEquilibriumLanes) are 8-wide vector loops on CPUs; a GPU thread runs them
+/// scalar. Equal to evaluating quadraticProfile() per child to round-off
+/// (test: tests/kernels/test_InterfaceLanes.cpp).
 template <class T, class MemSpace>
 struct ExplodeRescaled {
   using view_type = typename PdfField<T, MemSpace>::view_type;
+  static constexpr int S = QuadraticStencilPoints::count, K = QuadraticChildWeights<T>::children;
   view_type now, next, fine;
   Kokkos::View<const int*, MemSpace> parents;
   Box coarseBox, fineBox;
   Nest nest;
   T theta = 0, scale = 1;
+  QuadraticChildWeights<T> weights{};
   KOKKOS_INLINE_FUNCTION void operator()(int i) const {
     const int p = parents(i);
     const int px = p % coarseBox.nx, py = (p / coarseBox.nx) % coarseBox.ny, pz = p / (coarseBox.nx * coarseBox.ny);
-    const int bx = nest.firstChild(px, 0), by = nest.firstChild(py, 1), bz = nest.firstChild(pz, 2);
-    T f[8][27];
-    for (int n = 0; n < 27; ++n) {
-      const QuadraticStencil<T> a(now, coarseBox, px, py, pz, n);
-      if (theta != T(0)) {
-        const QuadraticStencil<T> b(next, coarseBox, px, py, pz, n);
-        for (int k = 0; k < 8; ++k) {
-          const T ox = (k & 1) ? T(0.25) : T(-0.25), oy = (k & 2) ? T(0.25) : T(-0.25), oz = (k & 4) ? T(0.25) : T(-0.25);
-          const T v = a.at(ox, oy, oz);
-          f[k][n] = v + theta * (b.at(ox, oy, oz) - v);
-        }
-      } else {
-        for (int k = 0; k < 8; ++k) {
-          const T ox = (k & 1) ? T(0.25) : T(-0.25), oy = (k & 2) ? T(0.25) : T(-0.25), oz = (k & 4) ? T(0.25) : T(-0.25);
-          f[k][n] = a.at(ox, oy, oz);
-        }
-      }
+    int cell[S];
+    for (int s = 0; s < S; ++s) {
+      int d[3];
+      QuadraticStencilPoints::offset(s, d);
+      cell[s] = coarseBox.index(px + d[0], py + d[1], pz + d[2]);
     }
-    for (int k = 0; k < 8; ++k) {
-      scaleHermiteNonEquilibrium(f[k], scale);
+    T f[27][K];
+    for (int n = 0; n < 27; ++n) {
+      T v[S];
+      for (int s = 0; s < S; ++s) v[s] = now(cell[s], n);
+      if (theta != T(0))
+        for (int s = 0; s < S; ++s) v[s] += theta * (next(cell[s], n) - v[s]);
+      weights.apply(v, f[n]);
+    }
+    scaleHermiteNonEquilibriumLanes<T, K>(f, scale);
+    const int bx = nest.firstChild(px, 0), by = nest.firstChild(py, 1), bz = nest.firstChild(pz, 2);
+    for (int k = 0; k < K; ++k) {
       const int g = fineBox.index(bx + (k & 1), by + ((k >> 1) & 1), bz + ((k >> 2) & 1));
       WINGBEAT_UNROLL
-      for (int n = 0; n < 27; ++n) fine(g, n) = f[k][n];
+      for (int n = 0; n < 27; ++n) fine(g, n) = f[n][k];
     }
   }
 };

@@ -1,0 +1,156 @@
+// Tests: kernels/refinement/LagravaInterface.hpp (ExplodeRescaled, RestrictLanes), QuadraticChildWeights.hpp,
+// HermiteLanes.hpp — the lane form of the rescaled explosion (constant 19 x 8 weight table,
+// time blend of the stencil, Hermite rescaling over 8 lanes) equals the direct per-child
+// form (tests/kernels/ExplodeRescaledReference.hpp) on random coarse fields, both time
+// levels and a non-trivial rescaling, to round-off: max |difference| below 1e-6 (float) and
+// 1e-13 (double) of the field's largest |f~|. The weight table reproduces the profile of a
+// quadratic exactly (weights of the constant, linear and quadratic monomials). RestrictLanes
+// (8 covered cells of an x-row per work item, partial last chunk included) equals Restrict
+// to the same tolerances.
+#include <gtest/gtest.h>
+#include <Kokkos_Core.hpp>
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include "kernels/refinement/LagravaInterface.hpp"
+#include "tests/kernels/ExplodeRescaledReference.hpp"
+
+using namespace wingbeat::kernels;
+using namespace wingbeat::kernels::refinement;
+
+namespace {
+
+template <class T>
+double laneVsReferenceError(double theta, double scale) {
+  using Exec = Kokkos::DefaultExecutionSpace;
+  using Mem = Exec::memory_space;
+  const Box coarse{12, 10, 9};
+  Nest nest;
+  nest.lo[0] = 3; nest.lo[1] = 3; nest.lo[2] = 3;
+  nest.nc[0] = 5; nest.nc[1] = 4; nest.nc[2] = 3;
+  const Box fine = nest.fineBlock();
+  PdfField<T, Mem> now("now", coarse), next("next", coarse), lanes("lanes", fine), ref("ref", fine);
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  double fieldScale = 0;
+  for (PdfField<T, Mem>* p : {&now, &next}) {
+    auto h = Kokkos::create_mirror_view(p->storage);
+    for (std::size_t i = 0; i < h.extent(0); ++i) h(i) = T(0);
+    for (int n = 0; n < 27; ++n)
+      for (int c = 0; c < int(coarse.cells()); ++c) {
+        h(PdfField<T, Mem>::guard + n * p->stride + c) = T(D3Q27::w(n) * 0.05 * d(gen));
+        fieldScale = std::max(fieldScale, std::abs(double(h(PdfField<T, Mem>::guard + n * p->stride + c))));
+      }
+    Kokkos::deep_copy(p->storage, h);
+  }
+  const auto rp = ringParents(coarse, nest);
+  Kokkos::View<int*, Mem> parents("parents", rp.size());
+  auto hr = Kokkos::create_mirror_view(parents);
+  for (std::size_t i = 0; i < rp.size(); ++i) hr(i) = rp[i];
+  Kokkos::deep_copy(parents, hr);
+  const auto range = Kokkos::RangePolicy<Exec>(0, rp.size());
+  Kokkos::parallel_for("test::explodeLanes", range,
+                       ExplodeRescaled<T, Mem>{now.f, next.f, lanes.f, parents, coarse, fine, nest, T(theta), T(scale)});
+  Kokkos::parallel_for("test::explodeReference", range,
+                       wingbeat::test::ExplodeRescaledReference<T, Mem>{now.f, next.f, ref.f, parents, coarse, fine, nest,
+                                                                        T(theta), T(scale)});
+  Kokkos::fence();
+  auto hl = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, lanes.storage);
+  auto hf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, ref.storage);
+  double err = 0, written = 0;
+  for (std::size_t i = 0; i < hl.extent(0); ++i) {
+    err = std::max(err, std::abs(double(hl(i)) - double(hf(i))));
+    written = std::max(written, std::abs(double(hf(i))));
+  }
+  EXPECT_GT(written, 0.1 * fieldScale);  // the ghosts were written
+  return err / fieldScale;
+}
+
+}  // namespace
+
+TEST(ExplodeLanes, FloatEqualsPerChildFormToRoundOff) {
+  EXPECT_LT(laneVsReferenceError<float>(0.0, 0.44), 1e-6);
+  EXPECT_LT(laneVsReferenceError<float>(0.5, 0.44), 1e-6);
+  EXPECT_LT(laneVsReferenceError<float>(0.5, 1.0), 1e-6);
+}
+
+TEST(ExplodeLanes, DoubleEqualsPerChildFormToRoundOff) {
+  EXPECT_LT(laneVsReferenceError<double>(0.0, 0.44), 1e-13);
+  EXPECT_LT(laneVsReferenceError<double>(0.5, 0.44), 1e-13);
+  EXPECT_LT(laneVsReferenceError<double>(0.5, 1.0), 1e-13);
+}
+
+// sum_s w[s][k] p(d_s) = p(o_k) for p in {1, x, y, z, x^2, y^2, z^2, xy, xz, yz}.
+TEST(ExplodeLanes, WeightTableIsTheQuadraticProfile) {
+  const QuadraticChildWeights<double> w;
+  for (int k = 0; k < 8; ++k) {
+    double o[3];
+    for (int a = 0; a < 3; ++a) o[a] = QuadraticChildWeights<double>::childOffset(k, a);
+    for (int m = 0; m < 10; ++m) {
+      const auto mono = [m](const double x[3]) {
+        const int i[10][2] = {{-1, -1}, {0, -1}, {1, -1}, {2, -1}, {0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+        return (i[m][0] < 0 ? 1.0 : x[i[m][0]]) * (i[m][1] < 0 ? 1.0 : x[i[m][1]]);
+      };
+      double s = 0;
+      for (int p = 0; p < QuadraticStencilPoints::count; ++p) {
+        int d[3];
+        QuadraticStencilPoints::offset(p, d);
+        const double x[3] = {double(d[0]), double(d[1]), double(d[2])};
+        s += w.w[p][k] * mono(x);
+      }
+      EXPECT_NEAR(s, mono(o), 1e-15) << "child " << k << " monomial " << m;
+    }
+  }
+}
+
+namespace {
+
+/// RestrictLanes against Restrict (the per-cell form) on a random fine field; the covered
+/// x extent 11 leaves a partial last chunk.
+template <class T>
+double restrictLanesError(double scale) {
+  using Exec = Kokkos::DefaultExecutionSpace;
+  using Mem = Exec::memory_space;
+  const Box coarse{17, 9, 8};
+  Nest nest;
+  nest.lo[0] = 3; nest.lo[1] = 2; nest.lo[2] = 3;
+  nest.nc[0] = 11; nest.nc[1] = 4; nest.nc[2] = 3;
+  const Box fine = nest.fineBlock();
+  PdfField<T, Mem> f("fine", fine), lanes("lanes", coarse), ref("ref", coarse);
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  auto h = Kokkos::create_mirror_view(f.storage);
+  for (std::size_t i = 0; i < h.extent(0); ++i) h(i) = T(0);
+  for (int n = 0; n < 27; ++n)
+    for (int c = 0; c < int(fine.cells()); ++c) h(PdfField<T, Mem>::guard + n * f.stride + c) = T(D3Q27::w(n) * 0.05 * d(gen));
+  Kokkos::deep_copy(f.storage, h);
+  const double fieldScale = 0.05 * D3Q27::w(D3Q27::rest);
+  Kokkos::parallel_for("test::restrictLanes",
+                       Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>({0, nest.lo[1], nest.lo[2]},
+                                                                    {RestrictLanes<T, Mem>::chunks(nest), nest.lo[1] + nest.nc[1],
+                                                                     nest.lo[2] + nest.nc[2]}),
+                       RestrictLanes<T, Mem>{f.f, lanes.f, coarse, fine, nest, T(scale)});
+  Kokkos::parallel_for("test::restrictReference",
+                       Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>({nest.lo[0], nest.lo[1], nest.lo[2]},
+                                                                    {nest.lo[0] + nest.nc[0], nest.lo[1] + nest.nc[1],
+                                                                     nest.lo[2] + nest.nc[2]}),
+                       Restrict<T, Mem>{f.f, ref.f, coarse, fine, nest, T(scale)});
+  Kokkos::fence();
+  auto hl = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, lanes.storage);
+  auto hf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, ref.storage);
+  double err = 0, written = 0;
+  for (std::size_t i = 0; i < hl.extent(0); ++i) {
+    err = std::max(err, std::abs(double(hl(i)) - double(hf(i))));
+    written = std::max(written, std::abs(double(hf(i))));
+  }
+  EXPECT_GT(written, 1e-3 * fieldScale);  // the covered cells were written
+  return err / fieldScale;
+}
+
+}  // namespace
+
+TEST(RestrictLanes, EqualsPerCellFormToRoundOff) {
+  EXPECT_LT(restrictLanesError<float>(1.0 / 0.44), 1e-6);
+  EXPECT_LT(restrictLanesError<float>(1.0), 1e-6);
+  EXPECT_LT(restrictLanesError<double>(1.0 / 0.44), 1e-13);
+}
