@@ -60,13 +60,7 @@ struct PlateEdgeGrid {
     double best = 1e300;
     for (int k = cellStart(c); k < cellStart(c + 1); ++k) {
       const int i = cellEdges(k), j = i == 0 ? p.nVertices - 1 : i - 1;
-      const double ay = p.polygon(j, 0), az = p.polygon(j, 1);
-      const double ey = p.polygon(i, 0) - ay, ez = p.polygon(i, 1) - az;
-      const double ee = ey * ey + ez * ez;
-      double t = ee > 0.0 ? ((y - ay) * ey + (z - az) * ez) / ee : 0.0;
-      t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-      const double dy = y - ay - t * ey, dz = z - az - t * ez;
-      const double d2 = dy * dy + dz * dz;
+      const double d2 = p.edgeDistance2(i, j, y, z);
       best = d2 < best ? d2 : best;
     }
     const double d = kernels::math::sqrt(best);

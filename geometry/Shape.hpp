@@ -175,18 +175,24 @@ struct DeviceShape {
     return in;
   }
 
+  /// Squared distance from (y, z) to the polygon edge from vertex j to vertex i (the segment's
+  /// nearest point, clamped to its ends); square metres.
+  KOKKOS_INLINE_FUNCTION double edgeDistance2(int i, int j, double y, double z) const {
+    const double ay = polygon(j, 0), az = polygon(j, 1);
+    const double ey = polygon(i, 0) - ay, ez = polygon(i, 1) - az;
+    const double ee = ey * ey + ez * ez;
+    double t = ee > 0.0 ? ((y - ay) * ey + (z - az) * ez) / ee : 0.0;
+    t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    const double dy = y - ay - t * ey, dz = z - az - t * ez;
+    return dy * dy + dz * dz;
+  }
+
   /// Distance from (y, z) to the nearest edge of the plate polygon (point-segment distance,
   /// minimum over the edges); metres.
   KOKKOS_INLINE_FUNCTION double edgeDistance(double y, double z) const {
     double best = 1e300;
     for (int i = 0, j = nVertices - 1; i < nVertices; j = i++) {
-      const double ay = polygon(j, 0), az = polygon(j, 1);
-      const double ey = polygon(i, 0) - ay, ez = polygon(i, 1) - az;
-      const double ee = ey * ey + ez * ez;
-      double t = ee > 0.0 ? ((y - ay) * ey + (z - az) * ez) / ee : 0.0;
-      t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-      const double dy = y - ay - t * ey, dz = z - az - t * ez;
-      const double d2 = dy * dy + dz * dz;
+      const double d2 = edgeDistance2(i, j, y, z);
       best = d2 < best ? d2 : best;
     }
     return kernels::math::sqrt(best);
