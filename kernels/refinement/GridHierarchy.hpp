@@ -132,7 +132,7 @@ class GridHierarchy {
                                         "; the rescaled interface needs |tau - 1| >= 0.02 on both sides (a rate-1 "
                                         "collision erases the non-equilibrium); change tau or use interface = rohde");
         v.neqScale = neqScaleCoarseToFine(v.tau, levels_[l + 1].tau);
-        v.parents = toDevice<mem_space>("wingbeat::refinement::ringParents", ringParents(v.block, v.nest));
+        v.parents = toDevice<mem_space>("wingbeat::refinement::ringParents", ringCells(v.block, v.nest));
       }
     }
     levels_[0].walls = toDevice<mem_space>("wingbeat::refinement::wallCells", wallCells(levels_[0].block, spec.faces));

@@ -213,22 +213,10 @@ KOKKOS_INLINE_FUNCTION auto quadraticProfile(const V& v, const Box& b, int px, i
          ox * oy * hxy + ox * oz * hxz + oy * oz * hyz;
 }
 
-/// Coarse ring cells R (parents of the fine ghost ring: in the fine block's footprint, not
-/// covered), coarse block indices; host list built once at set-up. Each has exactly 8
-/// children, all fine ghost cells (the ghost ring is Nest::ghost = 2 fine cells = 1 coarse cell).
-inline std::vector<int> ringParents(const Box& coarse, const Nest& nest) {
-  std::vector<int> out;
-  for (int z = nest.lo[2] - 1; z <= nest.lo[2] + nest.nc[2]; ++z)
-    for (int y = nest.lo[1] - 1; y <= nest.lo[1] + nest.nc[1]; ++y)
-      for (int x = nest.lo[0] - 1; x <= nest.lo[0] + nest.nc[0]; ++x)
-        if (!nest.covered(x, y, z)) out.push_back(coarse.index(x, y, z));
-  return out;
-}
-
 /// Step 3: rebuild every fine ghost cell from the coarse post-collision states `now` (t) and
 /// `next` (t+1), blended (1 - theta) now + theta next (linear in time), the quadratic profile
 /// in space (third order), then the Hermite non-equilibrium scaled by `scale` = s_cf. One work
-/// item per ring parent (ringParents()): its 19 stencil cells are located once; per direction
+/// item per ring parent (ringCells(), kernels/refinement/RohdeInterface.hpp): its 19 stencil cells are located once; per direction
 /// the stencil values are blended in time (the profile is linear, so this equals blending the
 /// two profiles) and mapped to the 8 children by the constant table of QuadraticChildWeights.
 /// The children are the inner, contiguous index (f[27][8]), so the profile and the rescaling

@@ -87,7 +87,10 @@ inline int outerGhostCount(const Box& fine) {
   return int(c(fine.nx, fine.ny, fine.nz) - c(fine.nx - 2, fine.ny - 2, fine.nz - 2));
 }
 
-/// Coarse ring cells R (coarse block indices), host list built once at set-up.
+/// Coarse ring cells R (parents of the fine ghost ring: in the fine block's footprint, not
+/// covered), coarse block indices; host list built once at set-up. Each has exactly 8
+/// children, all fine ghost cells (the ghost ring is Nest::ghost = 2 fine cells = 1 coarse
+/// cell). Both interface schemes use this list.
 inline std::vector<int> ringCells(const Box& coarse, const Nest& nest) {
   std::vector<int> out;
   for (int z = nest.lo[2] - 1; z <= nest.lo[2] + nest.nc[2]; ++z)

@@ -43,7 +43,7 @@ double laneVsReferenceError(double theta, double scale) {
       }
     Kokkos::deep_copy(p->storage, h);
   }
-  const auto rp = ringParents(coarse, nest);
+  const auto rp = ringCells(coarse, nest);
   Kokkos::View<int*, Mem> parents("parents", rp.size());
   auto hr = Kokkos::create_mirror_view(parents);
   for (std::size_t i = 0; i < rp.size(); ++i) hr(i) = rp[i];

@@ -363,7 +363,7 @@ TEST(RefinementKernels, RescaledTransfersAreExactForQuadraticFields) {
   Kokkos::deep_copy(ghost, hg);
   // explode at t + 1/2 (blend of q and 3 q = 2 q), no rescaling
   PdfField<double, Mem> out("out", fine);
-  const auto rp = ringParents(coarse, nest);
+  const auto rp = ringCells(coarse, nest);
   ASSERT_EQ(8 * rp.size(), gh.size());  // every ghost cell is a child of one ring parent
   Kokkos::View<int*, Mem> parents("parents", rp.size());
   auto hr = Kokkos::create_mirror_view(parents);
