@@ -1,8 +1,8 @@
 // Implements: the choice of coarse-fine coupling of the nested grids (GridHierarchy.hpp):
 // Rescaled, the default (Dupuis & Chopard 2003 / Lagrava et al. 2012 non-equilibrium
-// rescaling, interpolation in space and time, coarse level first; RescaledInterface.hpp), or
+// rescaling, interpolation in space and time, coarse level first; LagravaInterface.hpp), or
 // Rohde (Rohde et al. 2006 volumetric packets, mass conservative to round-off, first-order
-// packet error; InterfaceKernels.hpp). Kokkos-free so case loading can name it.
+// packet error; RohdeInterface.hpp). Kokkos-free so case loading can name it.
 #pragma once
 #include <stdexcept>
 #include <string>

@@ -8,10 +8,10 @@
 // (Chapman-Enskog), f*^neq = -(tau - 1) dt (d_t + c . grad) f^eq in each level's own units.
 // With dt_c = 2 dt_f (acoustic scaling, tau_f - 1/2 = 2 (tau_c - 1/2)) the same physical state
 // has f*^neq_f / f*^neq_c = (tau_f - 1) / (2 (tau_c - 1)) =: s_cf. Handing populations across
-// unchanged (Rohde et al. 2006, InterfaceKernels.hpp) gives every crossing packet an error of
+// unchanged (Rohde et al. 2006, RohdeInterface.hpp) gives every crossing packet an error of
 // order dt D f^eq, which is what spoils a smooth field at the interface.
 //
-// Layout as in InterfaceKernels.hpp (fine ghost ring of 2 fine cells = coarse ring R, covered
+// Layout as in RohdeInterface.hpp (fine ghost ring of 2 fine cells = coarse ring R, covered
 // coarse cells under the fine active region F). Order of one coarse step t -> t+1 (coarse first):
 //  1. Restrict: every covered coarse cell gets the mean of its 8 children (fine post-collision
 //     state at t) with the Hermite non-equilibrium scaled by 1 / s_cf (Restrict), then the

@@ -28,7 +28,7 @@
 //     f_i(X, t). Then Y is collided with the coarse rate (CoalesceCollide).
 // Every packet is transported on exactly one level, so total mass sum_C f V_c + sum_F f V_f is
 // conserved to round-off (tests/kernels/test_RefinementKernels.cpp checks it). Covered coarse
-// cells are never read by the scheme; Restrict (RescaledInterface.hpp, scale 1) overwrites them
+// cells are never read by the scheme; Restrict (LagravaInterface.hpp, scale 1) overwrites them
 // with the mean of their children for output only. Required gap: F dilated by 2 coarse cells lies in the coarse active region.
 // Units: lattice. Test: tests/kernels/test_RefinementKernels.cpp
 #pragma once
