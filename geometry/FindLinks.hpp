@@ -99,6 +99,58 @@ struct FindLinksKernel {
     return solidMask.data() != nullptr && (solidMask(c) & kSolid) != 0;
   }
 
+  /// Plate link from fluid node (i, j, k) at x0 along c = (cx, cy, cz) to x1: false if the
+  /// segment does not cross the plate (or, smeared, carries no weight); else q and the
+  /// partial-link flags (a partial link needs its partner node x_f + c_i as fluid).
+  KOKKOS_INLINE_FUNCTION bool plateLink(int i, int j, int k, const int c[3], const double x0[3], const double x1[3],
+                                        double& q, int& flags) const {
+    const bool side0 = DeviceShape<MemSpace>::plusSide(x0);
+    if (side0 == DeviceShape<MemSpace>::plusSide(x1)) return false;
+    double t;
+    if (blend_m > 0.0) {
+      double w = side0 ? crossingWeight(x1, x0, t) : crossingWeight(x0, x1, t);
+      if (w < 1.0) {
+        const int pi = wrapOrOut(i + c[0], box.nx, periodic[0]), pj = wrapOrOut(j + c[1], box.ny, periodic[1]),
+                  pk = wrapOrOut(k + c[2], box.nz, periodic[2]);
+        if (pi < 0 || pj < 0 || pk < 0 || maskedSolid(box.index(pi, pj, pk))) w = w >= 0.5 ? 1.0 : 0.0;
+      }
+      if (w <= 0.0) return false;
+      if (w < 1.0) flags = kernels::partialLinkFlags(w);
+    } else if (!(side0 ? crossing(x1, x0, t) : crossing(x0, x1, t))) {
+      return false;
+    }
+    q = side0 ? 1.0 - t : t;
+    return true;
+  }
+
+  /// kLinkSecondNode if the node x_f - c_i is fluid on the same side (quadratic interpolation).
+  KOKKOS_INLINE_FUNCTION int secondNodeFlag(int i, int j, int k, const int c[3], const double x0[3]) const {
+    const int mi = i - c[0], mj = j - c[1], mk = k - c[2];
+    const int wi = wrapOrOut(mi, box.nx, periodic[0]), wj = wrapOrOut(mj, box.ny, periodic[1]),
+              wk = wrapOrOut(mk, box.nz, periodic[2]);
+    if (wi < 0 || wj < 0 || wk < 0 || maskedSolid(box.index(wi, wj, wk))) return 0;
+    double xm[3];
+    xf.toBody(mi, mj, mk, xm);
+    return !(shape.closed() && shape.inside(xm)) && !cut(xm, x0) ? kernels::kLinkSecondNode : 0;
+  }
+
+  /// Appends link (cell, n, q) with the wall velocity at its wall point.
+  KOKKOS_INLINE_FUNCTION void append(int cell, int i, int j, int k, int n, const int c[3], double q, int flags) const {
+    const int slot = out.append();
+    if (slot < 0) return;
+    const double pc[3] = {i + q * c[0], j + q * c[1], k + q * c[2]};
+    double u[3];
+    xf.wallVelocity(pc, u);
+    out.cell(slot) = cell;
+    out.dir(slot) = n;
+    out.q(slot) = q;
+    out.uw(slot, 0) = u[0];
+    out.uw(slot, 1) = u[1];
+    out.uw(slot, 2) = u[2];
+    out.flags(slot) = flags;
+    out.body(slot) = bodyId;
+  }
+
   KOKKOS_INLINE_FUNCTION void operator()(int i, int j, int k) const {
     if (visited.data() != nullptr) Kokkos::atomic_increment(&visited());
     const int cell = box.index(i, j, k);
@@ -108,60 +160,22 @@ struct FindLinksKernel {
     if (shape.farFrom(x0, reach_m)) return;
     const bool plate = !shape.closed();
     if (!plate && shape.inside(x0)) return;
-    const bool side0 = DeviceShape<MemSpace>::plusSide(x0);
     for (int n = 0; n < 27; ++n) {
       if (n == kernels::D3Q27::rest) continue;
-      const int cx = kernels::D3Q27::cx(n), cy = kernels::D3Q27::cy(n), cz = kernels::D3Q27::cz(n);
+      const int c[3] = {kernels::D3Q27::cx(n), kernels::D3Q27::cy(n), kernels::D3Q27::cz(n)};
       double x1[3];
-      xf.toBody(i + cx, j + cy, k + cz, x1);
-      double q;
+      xf.toBody(i + c[0], j + c[1], k + c[2], x1);
+      double q = 1.0;
       int flags = 0;
       if (plate) {
-        const bool side1 = DeviceShape<MemSpace>::plusSide(x1);
-        if (side0 == side1) continue;
-        double t;
-        if (blend_m > 0.0) {
-          double w = side0 ? crossingWeight(x1, x0, t) : crossingWeight(x0, x1, t);
-          if (w < 1.0) {  // a partial link needs its partner node x_f + c_i as fluid
-            const int pi = wrapOrOut(i + cx, box.nx, periodic[0]), pj = wrapOrOut(j + cy, box.ny, periodic[1]),
-                      pk = wrapOrOut(k + cz, box.nz, periodic[2]);
-            if (pi < 0 || pj < 0 || pk < 0 || maskedSolid(box.index(pi, pj, pk))) w = w >= 0.5 ? 1.0 : 0.0;
-          }
-          if (w <= 0.0) continue;
-          if (w < 1.0) flags = kernels::partialLinkFlags(w);
-        } else {
-          const bool hit = side0 ? crossing(x1, x0, t) : crossing(x0, x1, t);
-          if (!hit) continue;
-        }
-        q = side0 ? 1.0 - t : t;
+        if (!plateLink(i, j, k, c, x0, x1, q, flags)) continue;
       } else {
         if (!shape.inside(x1)) continue;
         const double d[3] = {x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]};
         q = shape.solidEntry(x0, d);
       }
       q = q < kMinLinkQ ? kMinLinkQ : (q > 1.0 ? 1.0 : q);
-      // second node x_f - c_i
-      const int mi = i - cx, mj = j - cy, mk = k - cz;
-      const int wi = wrapOrOut(mi, box.nx, periodic[0]), wj = wrapOrOut(mj, box.ny, periodic[1]),
-                wk = wrapOrOut(mk, box.nz, periodic[2]);
-      if (wi >= 0 && wj >= 0 && wk >= 0 && !maskedSolid(box.index(wi, wj, wk))) {
-        double xm[3];
-        xf.toBody(mi, mj, mk, xm);
-        if (!(shape.closed() && shape.inside(xm)) && !cut(xm, x0)) flags |= kernels::kLinkSecondNode;
-      }
-      const int slot = out.append();
-      if (slot < 0) continue;
-      const double pc[3] = {i + q * cx, j + q * cy, k + q * cz};
-      double u[3];
-      xf.wallVelocity(pc, u);
-      out.cell(slot) = cell;
-      out.dir(slot) = n;
-      out.q(slot) = q;
-      out.uw(slot, 0) = u[0];
-      out.uw(slot, 1) = u[1];
-      out.uw(slot, 2) = u[2];
-      out.flags(slot) = flags;
-      out.body(slot) = bodyId;
+      append(cell, i, j, k, n, c, q, flags | secondNodeFlag(i, j, k, c, x0));
     }
   }
 };

@@ -33,13 +33,12 @@ struct WallRowStreamCollide {
   std::size_t stride;
   Kokkos::View<const int*, Kokkos::HostSpace> rows;  ///< row = y + ny z
 
-  void operator()(int i) const {
+  /// Where each direction of row (y, z) pulls from: a base pointer (x = 0 of the source row),
+  /// plus a constant `add` (moving wall: 6 w c.u_w; velocity inlet: the whole equilibrium,
+  /// `constant`, no pointer) when its source lies beyond a y or z wall face.
+  void rowSources(int y, int z, const T* base[27], T add[27], bool constant[27]) const {
     const Box& b = cell.box;
-    const int row = rows(i), y = row % b.ny, z = row / b.ny, nx = b.nx;
-    const std::size_t off = std::size_t(nx) * row;
-    const T* base[27];
-    T add[27];
-    bool constant[27];
+    const std::size_t off = std::size_t(b.nx) * (y + std::size_t(b.ny) * z);
     for (int n = 0; n < 27; ++n) {
       const int cx = D3Q27::cx(n), cy = D3Q27::cy(n), cz = D3Q27::cz(n);
       const int ys = y - cy, zs = z - cz;
@@ -51,7 +50,7 @@ struct WallRowStreamCollide {
       add[n] = T(0);
       constant[n] = false;
       if (face < 0) {
-        base[n] = src + n * stride + std::size_t(nx) * (wrapIndex(ys, b.ny) + std::size_t(b.ny) * wrapIndex(zs, b.nz)) - cx;
+        base[n] = src + n * stride + std::size_t(b.nx) * (wrapIndex(ys, b.ny) + std::size_t(b.ny) * wrapIndex(zs, b.nz)) - cx;
         continue;
       }
       const T* u = cell.uw[face];
@@ -68,6 +67,16 @@ struct WallRowStreamCollide {
         base[n] = src + n * stride + off;
       }
     }
+  }
+
+  void operator()(int i) const {
+    const Box& b = cell.box;
+    const int row = rows(i), y = row % b.ny, z = row / b.ny, nx = b.nx;
+    const std::size_t off = std::size_t(nx) * row;
+    const T* base[27];
+    T add[27];
+    bool constant[27];
+    rowSources(y, z, base, add, constant);
     T* rowDst = dst + off;
     if (nx < W + 1) {
       for (int x = 0; x < nx; ++x) cell.cellAt(x, y, z);

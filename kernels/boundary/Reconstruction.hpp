@@ -105,6 +105,45 @@ struct CoverUncoverKernel {
     return connected(x, y, z, xn, yn, zn) ? cn : -1;
   }
 
+  /// Refill along the motion: the usable neighbour x - c_k with c_k closest to u_w behind
+  /// the node (cosine above kBehindCosMin), or -1.
+  KOKKOS_INLINE_FUNCTION int behindSource(int x, int y, int z, const double uw[3]) const {
+    int best = -1;
+    if constexpr (Connected::refillAlongMotion) {
+      const double uwLen = math::sqrt(uw[0] * uw[0] + uw[1] * uw[1] + uw[2] * uw[2]);
+      double bestCos = kBehindCosMin;
+      for (int m = 0; m < 27 && uwLen > 0; ++m) {
+        if (m == D3Q27::rest) continue;
+        const int cn = refillSource(x, y, z, m);
+        if (cn < 0) continue;
+        const double c2 = D3Q27::cx(m) * D3Q27::cx(m) + D3Q27::cy(m) * D3Q27::cy(m) + D3Q27::cz(m) * D3Q27::cz(m);
+        const double cosBehind =
+            -(D3Q27::cx(m) * uw[0] + D3Q27::cy(m) * uw[1] + D3Q27::cz(m) * uw[2]) / (uwLen * math::sqrt(c2));
+        if (cosBehind > bestCos) {
+          bestCos = cosBehind;
+          best = cn;
+        }
+      }
+    }
+    return best;
+  }
+
+  /// Mean density and non-equilibrium part (into neq) of the usable neighbours; 1 and 0 if none.
+  KOKKOS_INLINE_FUNCTION double neighbourMean(int x, int y, int z, double neq[27]) const {
+    double rhoSum = 0;
+    int count = 0;
+    for (int m = 0; m < 27; ++m) {
+      if (m == D3Q27::rest) continue;
+      const int cn = refillSource(x, y, z, m);
+      if (cn < 0) continue;
+      rhoSum += addNonEquilibrium(cn, neq);
+      ++count;
+    }
+    if (count == 0) return 1.0;
+    for (int n = 0; n < 27; ++n) neq[n] /= count;
+    return rhoSum / count;
+  }
+
   KOKKOS_INLINE_FUNCTION void operator()(int idx, double* acc) const {
     const int x = lo[0] + idx % ext[0], y = lo[1] + (idx / ext[0]) % ext[1], z = lo[2] + idx / (ext[0] * ext[1]);
     const int c = box.index(x, y, z);
@@ -119,41 +158,8 @@ struct CoverUncoverKernel {
       motion.at(x, y, z, uw);
       double neq[27];
       for (int n = 0; n < 27; ++n) neq[n] = 0;
-      int best = -1;
-      if constexpr (Connected::refillAlongMotion) {  // the neighbour x - c_k, c_k closest to u_w
-        const double uwLen = math::sqrt(uw[0] * uw[0] + uw[1] * uw[1] + uw[2] * uw[2]);
-        double bestCos = kBehindCosMin;
-        for (int m = 0; m < 27 && uwLen > 0; ++m) {
-          if (m == D3Q27::rest) continue;
-          const int cn = refillSource(x, y, z, m);
-          if (cn < 0) continue;
-          const double c2 = D3Q27::cx(m) * D3Q27::cx(m) + D3Q27::cy(m) * D3Q27::cy(m) + D3Q27::cz(m) * D3Q27::cz(m);
-          const double cosBehind =
-              -(D3Q27::cx(m) * uw[0] + D3Q27::cy(m) * uw[1] + D3Q27::cz(m) * uw[2]) / (uwLen * math::sqrt(c2));
-          if (cosBehind > bestCos) {
-            bestCos = cosBehind;
-            best = cn;
-          }
-        }
-      }
-      double rho = 1.0;
-      if (best >= 0) {
-        rho = addNonEquilibrium(best, neq);
-      } else {  // mean density and non-equilibrium part of the usable neighbours
-        double rhoSum = 0;
-        int count = 0;
-        for (int m = 0; m < 27; ++m) {
-          if (m == D3Q27::rest) continue;
-          const int cn = refillSource(x, y, z, m);
-          if (cn < 0) continue;
-          rhoSum += addNonEquilibrium(cn, neq);
-          ++count;
-        }
-        if (count > 0) {
-          rho = rhoSum / count;
-          for (int n = 0; n < 27; ++n) neq[n] /= count;
-        }
-      }
+      const int best = behindSource(x, y, z, uw);
+      const double rho = best >= 0 ? addNonEquilibrium(best, neq) : neighbourMean(x, y, z, neq);
       if (!wasSolid) addMomentum(c, dp);  // side change of a plate: the old fluid momentum goes to the body
       for (int n = 0; n < 27; ++n) f(c, n) = T(equilibriumDeviation(n, rho, uw) + neq[n]);
       for (int d = 0; d < 3; ++d) dp[d] -= rho * uw[d];

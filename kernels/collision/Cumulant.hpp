@@ -55,6 +55,8 @@ struct Cumulant {
     }
   }
 
+  /// Kept whole: the moment transform, cumulant relaxation and back-transform share the 27
+  /// values and the moments in registers; split, each piece would pass all 27 through memory.
   template <class S, class V>
   KOKKOS_INLINE_FUNCTION static void collide(V* f, const CollisionParams<S>& p) {
     // --- macroscopic moments (on deviations: sum w = 1, sum c w = 0) ---

@@ -144,23 +144,16 @@ struct FlowFieldsKernel {
 
 }  // namespace detail
 
-/// The fields of one level at the sampling `s` (from output::planSampling). `activeOffset`
-/// is where active node (0,0,0) sits in the block (GridHierarchy::pad(l); 0 for a uniform
-/// lattice), `activeN` the active nodes per axis. `units`: dx, dt, rho0 of this level.
-/// `solid`: per block cell, empty for none. Fences (it copies to the host).
-template <class T, class ExecSpace>
-output::ImageLevel computeFlowFields(const ExecSpace& space,
-                                     const kernels::PdfField<T, typename ExecSpace::memory_space>& pdf,
-                                     const std::array<int, 3>& activeOffset, const std::array<int, 3>& activeN,
-                                     const output::LevelSampling& s, const UnitConverter& units,
-                                     const FlowFieldOptions& opt = {},
-                                     Kokkos::View<const std::uint8_t*, typename ExecSpace::memory_space> solid = {},
-                                     std::uint8_t solidBit = 1) {
-  using Mem = typename ExecSpace::memory_space;
-  output::ImageLevel level;
-  level.sampling = s;
-  if (s.empty()) return level;
-  detail::FlowMacroKernel<T, Mem> mk;
+namespace detail {
+
+/// The macroscopic kernel over the sampled nodes plus one node of neighbours (for the
+/// gradients), clipped to the active region on non-periodic axes; allocates its buffers.
+template <class T, class Mem>
+FlowMacroKernel<T, Mem> macroKernel(const kernels::PdfField<T, Mem>& pdf, const std::array<int, 3>& activeOffset,
+                                    const std::array<int, 3>& activeN, const output::LevelSampling& s,
+                                    const FlowFieldOptions& opt, Kokkos::View<const std::uint8_t*, Mem> solid,
+                                    std::uint8_t solidBit) {
+  FlowMacroKernel<T, Mem> mk;
   int hi[3];
   for (int a = 0; a < 3; ++a) {
     mk.lo[a] = s.first[a] - 1;
@@ -181,12 +174,13 @@ output::ImageLevel computeFlowFields(const ExecSpace& space,
   mk.solidBit = solidBit;
   mk.macro = Kokkos::View<double**, Kokkos::LayoutLeft, Mem>("wingbeat::flowFields::macro", mk.temp.cells(), 4);
   mk.fluid = Kokkos::View<std::uint8_t*, Mem>("wingbeat::flowFields::fluid", mk.temp.cells());
-  Kokkos::parallel_for("wingbeat::FlowMacro",
-                       Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left>>(
-                           space, {0, 0, 0}, {mk.temp.nx, mk.temp.ny, mk.temp.nz}),
-                       mk);
+  return mk;
+}
 
-  detail::FlowFieldsKernel<Mem> fk;
+/// The sampled fields (lattice units, 8 per cell: u, pressure, vorticity, Q) from the macroscopic buffers.
+template <class T, class Mem>
+FlowFieldsKernel<Mem> fieldsKernel(const FlowMacroKernel<T, Mem>& mk, const output::LevelSampling& s) {
+  FlowFieldsKernel<Mem> fk;
   fk.macro = mk.macro;
   fk.fluid = mk.fluid;
   fk.temp = mk.temp;
@@ -195,19 +189,20 @@ output::ImageLevel computeFlowFields(const ExecSpace& space,
   for (int a = 0; a < 3; ++a) fk.start[a] = s.first[a] - mk.lo[a];
   fk.out = Kokkos::View<float**, Kokkos::LayoutLeft, Mem>("wingbeat::flowFields::out", s.cells(), 8);
   fk.solidOut = Kokkos::View<std::uint8_t*, Mem>("wingbeat::flowFields::solid", s.cells());
-  Kokkos::parallel_for("wingbeat::FlowFields",
-                       Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left>>(
-                           space, {0, 0, 0}, {s.count[0], s.count[1], s.count[2]}),
-                       fk);
+  return fk;
+}
+
+/// The sampled fields to the host, lattice units -> SI.
+template <class Mem>
+void fieldsToSI(const FlowFieldsKernel<Mem>& fk, bool withSolid, const UnitConverter& units, output::ImageLevel& level) {
+  const output::LevelSampling& s = level.sampling;
   auto out = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fk.out);
-  const bool withSolid = solid.extent(0) > 0;
   level.allocate(withSolid);
   if (withSolid) {
     auto so = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), fk.solidOut);
     for (std::int64_t c = 0; c < s.cells(); ++c) level.solid[std::size_t(c)] = so(c);
   }
-  const double uS = units.dx_m / units.dt_s, pS = units.pressureToSI(1.0), wS = 1.0 / units.dt_s,
-               qS = wS * wS;
+  const double uS = units.dx_m / units.dt_s, pS = units.pressureToSI(1.0), wS = 1.0 / units.dt_s, qS = wS * wS;
   for (std::int64_t c = 0; c < s.cells(); ++c) {
     const std::size_t i = std::size_t(c);
     for (int a = 0; a < 3; ++a) {
@@ -217,6 +212,31 @@ output::ImageLevel computeFlowFields(const ExecSpace& space,
     level.pressure_Pa[i] = float(out(c, 3) * pS);
     level.qCriterion_ps2[i] = float(out(c, 7) * qS);
   }
+}
+
+}  // namespace detail
+
+/// The fields of one level at the sampling `s` (from output::planSampling). `activeOffset`
+/// is where active node (0,0,0) sits in the block (GridHierarchy::pad(l); 0 for a uniform
+/// lattice), `activeN` the active nodes per axis. `units`: dx, dt, rho0 of this level.
+/// `solid`: per block cell, empty for none. Fences (it copies to the host).
+template <class T, class ExecSpace>
+output::ImageLevel computeFlowFields(const ExecSpace& space,
+                                     const kernels::PdfField<T, typename ExecSpace::memory_space>& pdf,
+                                     const std::array<int, 3>& activeOffset, const std::array<int, 3>& activeN,
+                                     const output::LevelSampling& s, const UnitConverter& units,
+                                     const FlowFieldOptions& opt = {},
+                                     Kokkos::View<const std::uint8_t*, typename ExecSpace::memory_space> solid = {},
+                                     std::uint8_t solidBit = 1) {
+  using Policy = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left>>;
+  output::ImageLevel level;
+  level.sampling = s;
+  if (s.empty()) return level;
+  const auto mk = detail::macroKernel(pdf, activeOffset, activeN, s, opt, solid, solidBit);
+  Kokkos::parallel_for("wingbeat::FlowMacro", Policy(space, {0, 0, 0}, {mk.temp.nx, mk.temp.ny, mk.temp.nz}), mk);
+  const auto fk = detail::fieldsKernel(mk, s);
+  Kokkos::parallel_for("wingbeat::FlowFields", Policy(space, {0, 0, 0}, {s.count[0], s.count[1], s.count[2]}), fk);
+  detail::fieldsToSI(fk, solid.extent(0) > 0, units, level);
   return level;
 }
 

@@ -114,84 +114,17 @@ class MovingBodies {
   /// `state` (the post-collision state the next pull step reads). Call scatter() next.
   void prepare(field_type& state, double t) {
     kernels::PhaseScope timedLoads(kernels::Phase::Loads);  // host work and round trips not timed below
-    const double fScale = rho0_ * std::pow(frame_.dx_m, 4) / (frame_.dt_s * frame_.dt_s);  // N per lattice force
     kernels::BodyLoadFrame lf;
-    lf.count = int(bodies_.size());
-    auto& motions = motions_;
-    auto& bands = bands_;
-    motions.clear();
-    bands.clear();
     double extra[kernels::kMaxBodies][6] = {};
-    for (std::size_t b = 0; b < bodies_.size(); ++b) {
-      motions.push_back(bodies_[b].motion(t));
-      const auto& m = motions.back();
-      bands.push_back(bodies_[b].shape.band(m.pose, frame_));
-      const Eigen::Vector3d o = toCells(m.reference_m);
-      const Eigen::Vector3d n = m.pose.rotation.col(0);
-      for (int d = 0; d < 3; ++d) {
-        lf.origin[b][d] = o[d];
-        lf.normal[b][d] = bodies_[b].shape.closed() ? 0.0 : n[d];
-      }
-      kernels::PhaseScope timedRefill(kernels::Phase::Refill);
-      if (bodies_[b].shape.closed()) {
-        const auto& bd = bands.back();
-        copyBand(bd);
-        // two-pose form: the mask is shared, so only cells of THIS body can be uncovered (an
-        // inverted body's band covers the other bodies' solid cells)
-        geometry::updateSolidMask(space_, device_[b], previous_[b].pod(), m.pod(), frame_, bd, mask_);
-        previous_[b] = m;
-        const kernels::RigidVelocity rv = latticeVelocity(m, o);
-        kernels::coverUncover<T>(space_, state, Kokkos::View<const std::uint8_t*, Mem>(oldMask_), mask_,
-                                 std::uint8_t(geometry::kSolid), std::uint8_t(geometry::kUncovered), rv, bd.lo, bd.hi,
-                                 extra[b]);
-      } else {
-        // nodes swept across the plate are rebuilt on their new side
-        const auto& bd = bands.back();
-        const auto xf = geometry::LatticeTransform::make(m.pod(), frame_);
-        geometry::updatePlateSide(space_, device_[b], xf, frame_, bd, plateSide_, mask_);
-        const kernels::RigidVelocity rv = latticeVelocity(m, o);
-        kernels::coverUncover<T>(space_, state, Kokkos::View<const std::uint8_t*, Mem>(oldMask_), mask_,
-                                 std::uint8_t(geometry::kSolid), std::uint8_t(geometry::kUncovered), rv, bd.lo, bd.hi,
-                                 extra[b], geometry::PlateConnected<Mem>{device_[b], xf});
-      }
-    }
-    // links (regrown when the list overflows)
-    for (int attempt = 0;; ++attempt) {
-      geometry::resetLinks(space_, links_);
-      geometry::FindLinksOptions<Mem> opt;
-      opt.solidMask = mask_;
-      opt.plateEdgeBlend_cells = plates_.edgeBlend_cells;
-      for (int d = 0; d < 3; ++d) opt.periodic[d] = periodic_[d];
-      {
-        kernels::PhaseScope timed(kernels::Phase::Links);
-        for (std::size_t b = 0; b < bodies_.size(); ++b) {
-          opt.plateEdges = plateEdges_[b];
-          geometry::findLinks(space_, device_[b], motions[b].pod(), frame_, int(b), bands[b], links_, opt);
-        }
-      }
-      int count = 0, overflow = 0;
-      Kokkos::deep_copy(count, links_.count);
-      Kokkos::deep_copy(overflow, links_.overflow);
-      lastLinkCount_ = count;
-      if (!overflow) break;
-      growLinks(2 * count);
-    }
+    moveBodies(state, t, lf, extra);
+    findAllLinks();
     kernels::BodyLoads bl[kernels::kMaxBodies];
     {
       kernels::PhaseScope timed(kernels::Phase::BounceBack);  // bounce values and the fused load reduction
       kernels::bounceValues<T>(space_, state, links_, fb_, lf, bl);
     }
     spreadSwept(extra);
-    for (std::size_t b = 0; b < bodies_.size(); ++b) {
-      BodyLoadsSI& L = loads_[b];
-      for (int d = 0; d < 3; ++d) {
-        L.force_N[d] = (bl[b].force[d] + extra[b][d]) * fScale;
-        L.sweptForce_N[d] = extra[b][d] * fScale;
-        L.moment_Nm[d] = (bl[b].moment[d] + extra[b][3 + d]) * fScale * frame_.dx_m;
-        L.normalMoment_Nm[d] = bl[b].normalMoment[d] * fScale * frame_.dx_m;
-      }
-      L.normalForce_N = bl[b].normalForce * fScale;
-    }
+    publishLoads(bl, extra);
   }
 
   /// The bounce-back values of the last prepare() into the source copy `a` of the pull step.
@@ -228,6 +161,88 @@ class MovingBodies {
   }
 
  private:
+  /// Every body to its pose of t_s: band, solid mask or plate side, and the refill of the
+  /// nodes it uncovered or swept (their momentum into `extra`, lattice units); the load frame.
+  void moveBodies(field_type& state, double t, kernels::BodyLoadFrame& lf, double (&extra)[kernels::kMaxBodies][6]) {
+    lf.count = int(bodies_.size());
+    motions_.clear();
+    bands_.clear();
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      motions_.push_back(bodies_[b].motion(t));
+      const auto& m = motions_.back();
+      bands_.push_back(bodies_[b].shape.band(m.pose, frame_));
+      const Eigen::Vector3d o = toCells(m.reference_m);
+      const Eigen::Vector3d n = m.pose.rotation.col(0);
+      for (int d = 0; d < 3; ++d) {
+        lf.origin[b][d] = o[d];
+        lf.normal[b][d] = bodies_[b].shape.closed() ? 0.0 : n[d];
+      }
+      kernels::PhaseScope timedRefill(kernels::Phase::Refill);
+      const kernels::RigidVelocity rv = latticeVelocity(m, o);
+      if (bodies_[b].shape.closed())
+        refillClosed(state, b, rv, extra[b]);
+      else
+        refillPlate(state, b, rv, extra[b]);
+    }
+  }
+  /// Closed body b: two-pose solid mask (the mask is shared, so only cells of this body can be
+  /// uncovered: an inverted body's band covers the other bodies' solid cells), then refill.
+  void refillClosed(field_type& state, std::size_t b, const kernels::RigidVelocity& rv, double* extra) {
+    const auto& m = motions_[b];
+    const auto& bd = bands_[b];
+    copyBand(bd);
+    geometry::updateSolidMask(space_, device_[b], previous_[b].pod(), m.pod(), frame_, bd, mask_);
+    previous_[b] = m;
+    kernels::coverUncover<T>(space_, state, Kokkos::View<const std::uint8_t*, Mem>(oldMask_), mask_,
+                             std::uint8_t(geometry::kSolid), std::uint8_t(geometry::kUncovered), rv, bd.lo, bd.hi, extra);
+  }
+  /// Plate b: nodes swept across it are rebuilt on their new side.
+  void refillPlate(field_type& state, std::size_t b, const kernels::RigidVelocity& rv, double* extra) {
+    const auto& bd = bands_[b];
+    const auto xf = geometry::LatticeTransform::make(motions_[b].pod(), frame_);
+    geometry::updatePlateSide(space_, device_[b], xf, frame_, bd, plateSide_, mask_);
+    kernels::coverUncover<T>(space_, state, Kokkos::View<const std::uint8_t*, Mem>(oldMask_), mask_,
+                             std::uint8_t(geometry::kSolid), std::uint8_t(geometry::kUncovered), rv, bd.lo, bd.hi, extra,
+                             geometry::PlateConnected<Mem>{device_[b], xf});
+  }
+  /// Links of every body at its current pose, the list regrown when it overflows.
+  void findAllLinks() {
+    for (;;) {
+      geometry::resetLinks(space_, links_);
+      geometry::FindLinksOptions<Mem> opt;
+      opt.solidMask = mask_;
+      opt.plateEdgeBlend_cells = plates_.edgeBlend_cells;
+      for (int d = 0; d < 3; ++d) opt.periodic[d] = periodic_[d];
+      {
+        kernels::PhaseScope timed(kernels::Phase::Links);
+        for (std::size_t b = 0; b < bodies_.size(); ++b) {
+          opt.plateEdges = plateEdges_[b];
+          geometry::findLinks(space_, device_[b], motions_[b].pod(), frame_, int(b), bands_[b], links_, opt);
+        }
+      }
+      int count = 0, overflow = 0;
+      Kokkos::deep_copy(count, links_.count);
+      Kokkos::deep_copy(overflow, links_.overflow);
+      lastLinkCount_ = count;
+      if (!overflow) return;
+      growLinks(2 * count);
+    }
+  }
+  /// Link sums plus the swept charge, lattice units -> N and N m.
+  void publishLoads(const kernels::BodyLoads* bl, const double (&extra)[kernels::kMaxBodies][6]) {
+    const double fScale = rho0_ * std::pow(frame_.dx_m, 4) / (frame_.dt_s * frame_.dt_s);  // N per lattice force
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      BodyLoadsSI& L = loads_[b];
+      for (int d = 0; d < 3; ++d) {
+        L.force_N[d] = (bl[b].force[d] + extra[b][d]) * fScale;
+        L.sweptForce_N[d] = extra[b][d] * fScale;
+        L.moment_Nm[d] = (bl[b].moment[d] + extra[b][3 + d]) * fScale * frame_.dx_m;
+        L.normalMoment_Nm[d] = bl[b].normalMoment[d] * fScale * frame_.dx_m;
+      }
+      L.normalForce_N = bl[b].normalForce * fScale;
+    }
+  }
+
   struct ClearBit {
     Kokkos::View<std::uint8_t*, Mem> m;
     std::uint8_t bit;

@@ -63,6 +63,20 @@ void measureNoise(const std::vector<double>& lift, double meanL, int hc, int hw,
   r.spikeCrossing = worstCross / std::abs(meanL);
 }
 
+/// The plate of `outline` at pose R = Rz(yaw) Ry(45 deg) (body x, the plate normal, at 45 deg
+/// in the x-z plane before the turn), started smoothly over tRamp_s from `start_m` and moving
+/// at uSI along -Rz(yaw) e_x.
+BodySpec translatingPlate(const std::vector<geometry::Point2>& outline, double yaw, const Eigen::Vector3d& start_m,
+                          double tRamp_s, double uSI) {
+  const Eigen::Vector3d eU(std::cos(yaw), std::sin(yaw), 0.0);
+  return BodySpec{geometry::Shape::plate(outline), [=](double t) {
+                    double v = 0;
+                    const double x = smoothStart(t, tRamp_s, -uSI, v);
+                    const geometry::Pose p = geometry::Pose::fromEulerZYX(yaw, 0.25 * kPi, 0.0, start_m + x * eU);
+                    return geometry::RigidMotion(p, v * eU, Eigen::Vector3d::Zero());
+                  }};
+}
+
 /// aheadCells: clear length ahead of the plate at the end of its travel (scale 1 cells).
 template <class T>
 CrossingResult translate(int scale, double yawDeg, int aheadCells, kernels::CollisionKind coll) {
@@ -84,17 +98,10 @@ CrossingResult translate(int scale, double yawDeg, int aheadCells, kernels::Coll
   // stays behind; closer to the face it reaches the outflow face and the run diverges)
   const Eigen::Vector3d start((nx - 48.0 * scale) * dx, (ny / 2 + 0.5) * dx + 2.5 * chord * std::sin(yaw),
                               (nz / 2 + 0.5) * dx);
-  const double tRamp = chord / uSI;  // smooth start over one chord of travel
-  // the whole problem turned by yaw about z: motion along -Rz(yaw) e_x, pose R = Rz(yaw) Ry(45 deg)
-  // (body x, the plate normal, at 45 deg in the x-z plane before the turn)
+  // the whole problem turned by yaw about z: motion along -Rz(yaw) e_x
   const Eigen::Vector3d eU(std::cos(yaw), std::sin(yaw), 0.0);  // drag direction (opposes the motion)
   const Eigen::Vector3d eL(0, 0, -1);                             // lift up
-  BodySpec plate{geometry::Shape::plate(outline), [=](double t) {
-                   double v = 0;
-                   const double x = smoothStart(t, tRamp, -uSI, v);
-                   const geometry::Pose p = geometry::Pose::fromEulerZYX(yaw, 0.25 * kPi, 0.0, start + x * eU);
-                   return geometry::RigidMotion(p, v * eU, Eigen::Vector3d::Zero());
-                 }};
+  const BodySpec plate = translatingPlate(outline, yaw, start, chord / uSI, uSI);
   kernels::FaceSet faces;
   for (int f = 0; f < 6; ++f) faces.kind[f] = kernels::FaceKind::Outflow;
   UniformBodyFlow<T, Exec> flow(frame, faces, coll, tau, 1.2, {plate});
