@@ -14,6 +14,9 @@ CLI::App* addValidateCommand(CLI::App& app, ValidateCommandOptions& o) {
   val->add_option("--precision", o.cases.precision, "storage precision")->check(CLI::IsMember({"float", "double"}));
   val->add_flag("--quick", o.cases.quick, "the small version used by the test suite");
   val->add_flag("--refined", o.cases.refined, "sphere-drag: sphere inside a refined patch vs the uniform fine grid");
+  val->add_option("--resolutions", o.cases.resolutions, "revolving-wing-box: cells per mean chord, e.g. 8,12,16")
+      ->delimiter(',')
+      ->check(CLI::Range(4, 64));
   return val;
 }
 

@@ -1,25 +1,44 @@
+// Implements: src/validate/Cases.hpp, one table of the validation cases.
 #include "src/validate/Cases.hpp"
 #include <stdexcept>
+#include <utility>
 #include "src/validate/RefinementValidation.hpp"
 
 namespace wingbeat::validate {
+namespace {
 
-std::vector<std::string> caseNames() { return {"taylor-green", "poiseuille", "couette-offset", "sphere-drag", "rotating-sphere", "revolving-wing", "refinement-taylor-green", "cylindrical-couette", "oscillating-sphere", "schaefer-turek-3d", "wbd-ellipse", "plate-crossing", "pitch-decay"}; }
+using CaseFn = Report (*)(const Options&);
+const std::vector<std::pair<std::string, CaseFn>>& table() {
+  static const std::vector<std::pair<std::string, CaseFn>> t{
+      {"taylor-green", taylorGreen},
+      {"poiseuille", poiseuille},
+      {"couette-offset", couetteOffset},
+      {"sphere-drag", sphereDrag},
+      {"rotating-sphere", rotatingSphere},
+      {"revolving-wing", revolvingWing},
+      {"revolving-wing-box", revolvingWingBox},
+      {"refinement-taylor-green", refinementTaylorGreen},
+      {"cylindrical-couette", cylindricalCouette},
+      {"oscillating-sphere", oscillatingSphere},
+      {"schaefer-turek-3d", schaeferTurek3d},
+      {"wbd-ellipse", wbdEllipse},
+      {"plate-crossing", plateCrossing},
+      {"pitch-decay", pitchDecay},
+  };
+  return t;
+}
+
+}  // namespace
+
+std::vector<std::string> caseNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, fn] : table()) names.push_back(name);
+  return names;
+}
 
 Report run(const std::string& name, const Options& opt) {
-  if (name == "taylor-green") return taylorGreen(opt);
-  if (name == "poiseuille") return poiseuille(opt);
-  if (name == "couette-offset") return couetteOffset(opt);
-  if (name == "sphere-drag") return sphereDrag(opt);
-  if (name == "rotating-sphere") return rotatingSphere(opt);
-  if (name == "revolving-wing") return revolvingWing(opt);
-  if (name == "refinement-taylor-green") return refinementTaylorGreen(opt);
-  if (name == "cylindrical-couette") return cylindricalCouette(opt);
-  if (name == "oscillating-sphere") return oscillatingSphere(opt);
-  if (name == "schaefer-turek-3d") return schaeferTurek3d(opt);
-  if (name == "wbd-ellipse") return wbdEllipse(opt);
-  if (name == "plate-crossing") return plateCrossing(opt);
-  if (name == "pitch-decay") return pitchDecay(opt);
+  for (const auto& [n, fn] : table())
+    if (n == name) return fn(opt);
   std::string known;
   for (const auto& n : caseNames()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown validation case '" + name + "' (known: " + known + ")");

@@ -12,6 +12,7 @@ struct Options {
   std::string precision = "double";
   bool quick = false;  ///< the smaller version that the test suite runs
   bool refined = false;  ///< sphere-drag: the sphere inside a refined patch
+  std::vector<int> resolutions;  ///< revolving-wing-box: cells per mean chord (empty: the case's own)
 };
 
 std::vector<std::string> caseNames();
@@ -24,6 +25,9 @@ Report couetteOffset(const Options& opt);
 Report sphereDrag(const Options& opt);
 Report rotatingSphere(const Options& opt);
 Report revolvingWing(const Options& opt);
+/// The revolving wing at 45 deg in its box and in a box twice as large with a sponge, at
+/// several resolutions: confinement against resolution (src/validate/RevolvingWingValidation.cpp).
+Report revolvingWingBox(const Options& opt);
 Report cylindricalCouette(const Options& opt);
 Report oscillatingSphere(const Options& opt);
 Report schaeferTurek3d(const Options& opt);

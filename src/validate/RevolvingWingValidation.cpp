@@ -40,9 +40,10 @@ struct RevolvingResult {
   int nx = 0, ny = 0, nz = 0;
 };
 
-/// Box clearances in mean chords: beyond the tip radially, and below O (3 above it).
+/// Box clearances in mean chords: beyond the tip radially, below and above O; the absorbing
+/// layer inside it (0: none, every face a zero-gradient outflow).
 struct RevolvingBox {
-  double radialChords = 2.5, belowChords = 4.0;
+  double radialChords = 2.5, belowChords = 4.0, aboveChords = 3.0, spongeChords = 0.0;
 };
 
 /// Scales and box of one run: speed uSI = 1 m/s at r2 (0.05 in lattice units), dx = c̄ /
@@ -72,9 +73,10 @@ RevolvingScale revolvingScale(const geometry::Planform& planform, double alphaDe
   sc.frame.dx_m = dx;
   sc.frame.dt_s = sc.dt;
   const double halfXY = R + boxChords.radialChords * cbar;
-  const int nxy = int(std::ceil(2 * halfXY / dx)), nz = int(std::ceil((3 + boxChords.belowChords) * cbar / dx));
+  const int nxy = int(std::ceil(2 * halfXY / dx)),
+            nz = int(std::ceil((boxChords.aboveChords + boxChords.belowChords) * cbar / dx));
   sc.frame.box = kernels::Box{nxy, nxy, nz};
-  sc.O = Eigen::Vector3d(nxy / 2.0 * dx + 0.31 * dx, nxy / 2.0 * dx - 0.17 * dx, 3 * cbar);
+  sc.O = Eigen::Vector3d(nxy / 2.0 * dx + 0.31 * dx, nxy / 2.0 * dx - 0.17 * dx, boxChords.aboveChords * cbar);
   sc.tRamp = cbar / uSI;  // one chord of travel at r2
   return sc;
 }
@@ -129,6 +131,11 @@ RevolvingResult revolve(double alphaDeg, int cellsPerChord, double re, double tr
   kernels::FaceSet faces;
   for (int f = 0; f < 6; ++f) faces.kind[f] = kernels::FaceKind::Outflow;
   UniformBodyFlow<T, Exec> flow(sc.frame, faces, coll, sc.tau, 1.2, {wing});
+  if (boxChords.spongeChords > 0) {
+    kernels::SpongeSpec sponge;
+    sponge.cells = int(std::lround(boxChords.spongeChords * cellsPerChord));
+    flow.setSponge(sponge);
+  }
   flow.initialiseUniform(Eigen::Vector3d::Zero());
   const double tEnd = tRamp * 0.5 + travelChords * cbar / uSI;  // travel at r2 incl. the ramp's half chord
   const std::int64_t steps = std::int64_t(std::ceil(tEnd / dt));
@@ -216,6 +223,36 @@ Report revolvingWing(const Options& opt) {
                fmt::format("per step, |F - 1-chord mean| / |mean F| while the span is >= {:.0f} deg from every lattice axis",
                            kOffAxisDeg));
   r.grid = {{"cells_per_mean_chord", n}, {"Re", 150}, {"lattice_speed_r2", 0.05}, {"collision", opt.collision},
+            {"precision", opt.precision}};
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+Report revolvingWingBox(const Options& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Report r;
+  r.caseName = "revolving-wing-box";
+  const auto coll = kernels::collisionFromName(opt.collision);
+  const std::vector<int> ns = !opt.resolutions.empty() ? opt.resolutions
+                              : opt.quick             ? std::vector<int>{6}
+                                                      : std::vector<int>{8, 12, 16};
+  // the validation box (2.5 c̄ radially, 4 below, 3 above, zero-gradient faces), and one twice
+  // as large in every clearance with a 1.5 c̄ sponge inside it
+  const RevolvingBox small{}, large{5.0, 8.0, 6.0, 1.5};
+  const double a = 45.0, clFit = dickinsonCL(a), cdFit = dickinsonCD(a);
+  r.lines.push_back("c̄/dx  box     C_L     C_L/fit-1   C_D     C_D/fit-1   cells             steps   MLUPS");
+  for (int n : ns)
+    for (const auto& [name, box] : {std::pair{"small", small}, std::pair{"large", large}}) {
+      const auto m = withPrecision(precisionFromName(opt.precision),
+                                   [&](auto t) { return revolve<decltype(t)>(a, n, 150.0, 5.0, box, coll); });
+      r.lines.push_back(fmt::format("{:4d}  {:5s}  {:7.3f}  {:+8.3f}  {:7.3f}  {:+8.3f}   {}x{}x{}  {:7d}  {:6.1f}", n, name, m.cl,
+                                    m.cl / clFit - 1, m.cd, m.cd / cdFit - 1, m.nx, m.ny, m.nz, m.steps, m.mlups));
+      // each run against the fit, at the tolerance of `validate revolving-wing` at its grid
+      const double tol = n >= 12 ? 0.20 : 0.30;
+      r.add(fmt::format("C_L@45 c{} {}", n, name), m.cl, clFit, tol);
+      r.add(fmt::format("C_D@45 c{} {}", n, name), m.cd, cdFit, tol);
+    }
+  r.grid = {{"cells_per_mean_chord", ns}, {"Re", 150}, {"alpha_deg", a}, {"collision", opt.collision},
             {"precision", opt.precision}};
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
