@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include "tests/kernels/NestOf.hpp"
 #include "kernels/refinement/LagravaInterface.hpp"
 #include "tests/kernels/ExplodeRescaledReference.hpp"
 
@@ -25,9 +26,7 @@ double laneVsReferenceError(double theta, double scale) {
   using Exec = Kokkos::DefaultExecutionSpace;
   using Mem = Exec::memory_space;
   const Box coarse{12, 10, 9};
-  Nest nest;
-  nest.lo[0] = 3; nest.lo[1] = 3; nest.lo[2] = 3;
-  nest.nc[0] = 5; nest.nc[1] = 4; nest.nc[2] = 3;
+  const Nest nest = wingbeat::test::nestOf({3, 3, 3}, {5, 4, 3});
   const Box fine = nest.fineBlock();
   PdfField<T, Mem> now("now", coarse), next("next", coarse), lanes("lanes", fine), ref("ref", fine);
   std::mt19937 gen(7);
@@ -112,9 +111,7 @@ double restrictLanesError(double scale) {
   using Exec = Kokkos::DefaultExecutionSpace;
   using Mem = Exec::memory_space;
   const Box coarse{17, 9, 8};
-  Nest nest;
-  nest.lo[0] = 3; nest.lo[1] = 2; nest.lo[2] = 3;
-  nest.nc[0] = 11; nest.nc[1] = 4; nest.nc[2] = 3;
+  const Nest nest = wingbeat::test::nestOf({3, 2, 3}, {11, 4, 3});
   const Box fine = nest.fineBlock();
   PdfField<T, Mem> f("fine", fine), lanes("lanes", coarse), ref("ref", coarse);
   std::mt19937 gen(3);

@@ -9,6 +9,7 @@
 #include <Kokkos_Core.hpp>
 #include <cmath>
 #include <random>
+#include "tests/kernels/NestOf.hpp"
 #include <stdexcept>
 #include "kernels/stream/UniformLattice.hpp"
 #include "kernels/refinement/GridHierarchy.hpp"
@@ -114,9 +115,7 @@ template <class Exec>
 void explodeCoalesceExact() {
   using Mem = typename Exec::memory_space;
   Box coarse{10, 9, 8};
-  Nest nest;
-  nest.lo[0] = 3; nest.lo[1] = 3; nest.lo[2] = 2;
-  nest.nc[0] = 4; nest.nc[1] = 3; nest.nc[2] = 3;
+  const Nest nest = wingbeat::test::nestOf({3, 3, 2}, {4, 3, 3});
   const Box fine = nest.fineBlock();
   PdfField<double, Mem> c("c", coarse), cOut("cOut", coarse), f("f", fine);
   std::mt19937 gen(3);
@@ -331,9 +330,7 @@ TEST(RefinementKernels, RescaledTransfersAreExactForQuadraticFields) {
   using Exec = Kokkos::DefaultExecutionSpace;
   using Mem = Exec::memory_space;
   const Box coarse{11, 10, 9};
-  Nest nest;
-  nest.lo[0] = 3; nest.lo[1] = 3; nest.lo[2] = 3;
-  nest.nc[0] = 4; nest.nc[1] = 3; nest.nc[2] = 2;
+  const Nest nest = wingbeat::test::nestOf({3, 3, 3}, {4, 3, 2});
   const Box fine = nest.fineBlock();
   const Quadratic q(5);
   PdfField<double, Mem> now("now", coarse), next("next", coarse), mean("mean", coarse), f("f", fine);
