@@ -21,6 +21,20 @@ using namespace wingbeat::kernels::refinement;
 
 namespace {
 
+/// Largest |a - b| over two device arrays; `written` gets the largest |b|.
+template <class V>
+double maxDifference(const V& a, const V& b, double& written) {
+  auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, a);
+  auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, b);
+  double err = 0;
+  written = 0;
+  for (std::size_t i = 0; i < ha.extent(0); ++i) {
+    err = std::max(err, std::abs(double(ha(i)) - double(hb(i))));
+    written = std::max(written, std::abs(double(hb(i))));
+  }
+  return err;
+}
+
 template <class T>
 double laneVsReferenceError(double theta, double scale) {
   using Exec = Kokkos::DefaultExecutionSpace;
@@ -54,13 +68,8 @@ double laneVsReferenceError(double theta, double scale) {
                        wingbeat::test::ExplodeRescaledReference<T, Mem>{now.f, next.f, ref.f, parents, coarse, fine, nest,
                                                                         T(theta), T(scale)});
   Kokkos::fence();
-  auto hl = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, lanes.storage);
-  auto hf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, ref.storage);
-  double err = 0, written = 0;
-  for (std::size_t i = 0; i < hl.extent(0); ++i) {
-    err = std::max(err, std::abs(double(hl(i)) - double(hf(i))));
-    written = std::max(written, std::abs(double(hf(i))));
-  }
+  double written = 0;
+  const double err = maxDifference(lanes.storage, ref.storage, written);
   EXPECT_GT(written, 0.1 * fieldScale);  // the ghosts were written
   return err / fieldScale;
 }
@@ -133,13 +142,8 @@ double restrictLanesError(double scale) {
                                                                      nest.lo[2] + nest.nc[2]}),
                        Restrict<T, Mem>{f.f, ref.f, coarse, fine, nest, T(scale)});
   Kokkos::fence();
-  auto hl = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, lanes.storage);
-  auto hf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, ref.storage);
-  double err = 0, written = 0;
-  for (std::size_t i = 0; i < hl.extent(0); ++i) {
-    err = std::max(err, std::abs(double(hl(i)) - double(hf(i))));
-    written = std::max(written, std::abs(double(hf(i))));
-  }
+  double written = 0;
+  const double err = maxDifference(lanes.storage, ref.storage, written);
   EXPECT_GT(written, 1e-3 * fieldScale);  // the covered cells were written
   return err / fieldScale;
 }
