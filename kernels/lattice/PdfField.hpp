@@ -14,8 +14,10 @@ namespace wingbeat::kernels {
 template <class T, class MemSpace = Kokkos::DefaultExecutionSpace::memory_space>
 struct PdfField {
   using value_type = T;
-  /// f(cell, direction)
-  using view_type = Kokkos::View<T**, Kokkos::LayoutStride, MemSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>;
+  /// f(cell, direction). LayoutLeft over (stride, 27): the cell index has unit stride known at
+  /// compile time, so loops over neighbouring cells are contiguous vector loads (a LayoutStride
+  /// view's runtime unit stride makes them gathers). Cells past box.cells() are padding.
+  using view_type = Kokkos::View<T**, Kokkos::LayoutLeft, MemSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>;
   static constexpr std::size_t guard = 64;
   Box box;
   std::size_t stride = 0;
@@ -27,7 +29,7 @@ struct PdfField {
     const std::size_t align = 64 / sizeof(T);
     stride = (std::size_t(b.cells()) + align - 1) / align * align;
     storage = Kokkos::View<T*, MemSpace>(label, 27 * stride + 2 * guard);
-    f = view_type(storage.data() + guard, Kokkos::LayoutStride(std::size_t(b.cells()), 1, 27, stride));
+    f = view_type(storage.data() + guard, stride, 27);
   }
   T* data() const { return storage.data() + guard; }
 

@@ -2,7 +2,10 @@
 // runs on W cells at once on CPUs; on device backends the same template is instantiated
 // with the plain scalar (W = 1). Units: none. Test: tests/kernels/test_Collision.cpp
 #pragma once
+#include <Kokkos_Core.hpp>
 #include <cstring>
+#include <type_traits>
+#include <utility>
 
 namespace wingbeat::kernels {
 
@@ -41,5 +44,96 @@ inline void packStore(S* p, const typename Pack<S>::type& v) {
   std::memcpy(p, &v, sizeof(v));
 }
 #endif
+
+/// W values of S with element-wise arithmetic: the portable form of Lanes (device compilers).
+template <class S, int W>
+struct LaneArray {
+  S v[W];
+  KOKKOS_INLINE_FUNCTION S& operator[](int l) { return v[l]; }
+  KOKKOS_INLINE_FUNCTION const S& operator[](int l) const { return v[l]; }
+  KOKKOS_INLINE_FUNCTION LaneArray& operator+=(const LaneArray& o) {
+    for (int l = 0; l < W; ++l) v[l] += o.v[l];
+    return *this;
+  }
+  KOKKOS_INLINE_FUNCTION friend LaneArray operator+(LaneArray a, const LaneArray& b) { return a += b; }
+  KOKKOS_INLINE_FUNCTION friend LaneArray operator-(LaneArray a, const LaneArray& b) {
+    for (int l = 0; l < W; ++l) a.v[l] -= b.v[l];
+    return a;
+  }
+  KOKKOS_INLINE_FUNCTION friend LaneArray operator*(LaneArray a, const LaneArray& b) {
+    for (int l = 0; l < W; ++l) a.v[l] *= b.v[l];
+    return a;
+  }
+  KOKKOS_INLINE_FUNCTION friend LaneArray operator*(S s, LaneArray a) {
+    for (int l = 0; l < W; ++l) a.v[l] *= s;
+    return a;
+  }
+};
+
+/// Lanes<S, W>::type holds W values of S: a native W-wide vector on CPUs (W > 1), S for
+/// W = 1, LaneArray elsewhere. For kernels whose lanes are neighbouring cells (x-runs).
+template <class S, int W, bool Vector = (W > 1)>
+struct Lanes {
+  using type = S;
+};
+template <class S, int W>
+struct Lanes<S, W, true> {
+#if defined(WINGBEAT_HAVE_HOST_PACKS)
+  typedef S type __attribute__((vector_size(W * sizeof(S))));
+#else
+  using type = LaneArray<S, W>;
+#endif
+};
+
+/// Lane l of a Lanes value (W = 1: the value itself).
+template <class V>
+KOKKOS_INLINE_FUNCTION auto getLane(const V& v, int l) {
+  if constexpr (std::is_arithmetic_v<V>)
+    return v;
+  else
+    return v[l];
+}
+template <class V, class S>
+KOKKOS_INLINE_FUNCTION void setLane(V& v, int l, S x) {
+  if constexpr (std::is_arithmetic_v<V>)
+    v = x;
+  else
+    v[l] = x;
+}
+
+/// W consecutive values from p as one Lanes value (a single vector move on CPUs).
+template <class S, int W>
+KOKKOS_INLINE_FUNCTION typename Lanes<S, W>::type lanesLoad(const S* p) {
+  typename Lanes<S, W>::type v;
+  std::memcpy(&v, p, sizeof(v));
+  return v;
+}
+template <class S, int W>
+KOKKOS_INLINE_FUNCTION void lanesStore(S* p, const typename Lanes<S, W>::type& v) {
+  std::memcpy(p, &v, sizeof(v));
+}
+
+
+/// out[l] = p[2 l] + p[2 l + 1] for the W lanes: the sum of each pair of 2 W consecutive values
+/// (two vector loads and an even/odd de-interleave on CPUs).
+template <class S, int W>
+KOKKOS_INLINE_FUNCTION typename Lanes<S, W>::type pairSums(const S* p) {
+#if defined(WINGBEAT_HAVE_HOST_PACKS)
+  if constexpr (W > 1) {
+    using V = typename Lanes<S, W>::type;
+    const V a = lanesLoad<S, W>(p), b = lanesLoad<S, W>(p + W);
+    return [&]<int... I>(std::integer_sequence<int, I...>) {
+      return V(__builtin_shufflevector(a, b, (2 * I)...)) + V(__builtin_shufflevector(a, b, (2 * I + 1)...));
+    }(std::make_integer_sequence<int, W>{});
+  }
+#endif
+  if constexpr (W == 1) {
+    return p[0] + p[1];
+  } else {
+    typename Lanes<S, W>::type v;
+    for (int l = 0; l < W; ++l) v[l] = p[2 * l] + p[2 * l + 1];
+    return v;
+  }
+}
 
 }  // namespace wingbeat::kernels

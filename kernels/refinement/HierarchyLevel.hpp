@@ -3,7 +3,8 @@
 // pull scheme, its relaxation from tauForLevel (acoustic scaling), its origin in level-0 units,
 // and the cell lists of its interfaces: its own ghost ring (l > 0) and, where a finer level
 // sits inside it, that level's Nest and coarse ring (Rohde: re-collided ring; rescaled: ring
-// parents of the child's ghosts). Memory: 2 x 27 sizeof(T) per block cell + 4 B per listed cell.
+// parents of the child's ghosts, as x-runs). Memory: 2 x 27 sizeof(T) per block cell + 4 B per
+// listed cell (8 B per run).
 // Units: lattice (each level in its own units; origin in level-0 cell units).
 // Test: tests/kernels/test_RefinementKernels.cpp
 #pragma once
@@ -33,7 +34,7 @@ struct HierarchyLevel {
   IndexView ghost;      ///< own ghost ring (l > 0), outer layer first
   int outerGhosts = 0;  ///< outer-layer cells at the front of `ghost`
   IndexView ring;       ///< coarse ring of level l+1 (if any; Rohde scheme)
-  IndexView parents;    ///< coarse ring cells of level l+1, parents of its ghosts (if any; rescaled)
+  IndexView parentRuns; ///< coarse ring of level l+1 (parents of its ghosts) as x-runs (ringRuns; rescaled)
   IndexView walls;      ///< level-0 wall-face cells
 
   /// Level l of a checked spec (checkHierarchySpec); `parent` is level l-1 (null for l = 0).
@@ -65,7 +66,7 @@ struct HierarchyLevel {
       return;
     }
     neqScale = neqScaleCoarseToFine(tau, child.tau);
-    parents = toDevice<MemSpace>("wingbeat::refinement::ringParents", ringCells(block, nest));
+    parentRuns = toDevice<MemSpace>("wingbeat::refinement::ringParentRuns", ringRuns(block, nest, interfaceLanes<MemSpace>));
   }
 };
 

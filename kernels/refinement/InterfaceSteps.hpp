@@ -4,8 +4,8 @@
 //   (RohdeInterface.hpp), or rescaled (Lagrava et al. 2012) from l's previous state b and
 //   current state a blended at t + sub/2, non-equilibrium scaled by s_cf (LagravaInterface.hpp);
 // - restriction (level l's covered cells from level l+1): rescaled, means with the
-//   non-equilibrium scaled by 1/s_cf into l's free copy b (8 cells of an x-row per work item),
-//   then point values into a; Rohde, plain means (output only);
+//   non-equilibrium scaled by 1/s_cf into l's free copy b, then point values into a (both with
+//   up to 8 cells of an x-row per work item); Rohde, plain means (output only);
 // - Rohde only: the fine ghost ring's own stream, and the coarse ring's coalesce-and-collide.
 // Each launch is timed under its phase (PhaseTimer.hpp). Does not fence. Units: lattice.
 // Test: tests/kernels/test_RefinementKernels.cpp, tests/kernels/test_InterfaceLanes.cpp
@@ -31,9 +31,10 @@ template <class T, class ExecSpace, class Level>
 void explodeRescaled(const ExecSpace& space, const Level& v, Level& f, int sub) {
   PhaseScope timed(Phase::Explode);
   using M = typename ExecSpace::memory_space;
-  ExplodeRescaled<T, M> ex{v.b.f, v.a.f, f.a.f, v.parents, v.block, f.block, v.nest, T(0.5 * sub), T(v.neqScale)};
+  using Explode = ExplodeRescaled<T, M>;
+  Explode ex{v.b.f, v.a.f, f.a.f, v.parentRuns, v.block, f.block, v.nest, T(0.5 * sub), T(v.neqScale)};
   Kokkos::parallel_for("wingbeat::refinement::ExplodeRescaled",
-                       Kokkos::RangePolicy<ExecSpace>(space, 0, v.parents.extent(0)), ex);
+                       Kokkos::RangePolicy<ExecSpace>(space, 0, Explode::items(v.parentRuns)), ex);
 }
 
 /// Level l's covered cells, x fastest: the children of neighbouring work items are contiguous.
@@ -43,19 +44,23 @@ auto coveredCells(const ExecSpace& space, const Nest& n) {
       space, {n.lo[0], n.lo[1], n.lo[2]}, {n.lo[0] + n.nc[0], n.lo[1] + n.nc[1], n.lo[2] + n.nc[2]});
 }
 
+/// Level l's covered x-rows in chunks of `Lanes::W` cells (work item (chunk, y, z)).
+template <class Lanes, class ExecSpace>
+auto coveredRowChunks(const ExecSpace& space, const Nest& n) {
+  return Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left>>(
+      space, {0, n.lo[1], n.lo[2]}, {Lanes::chunks(n), n.lo[1] + n.nc[1], n.lo[2] + n.nc[2]});
+}
+
 template <class T, class ExecSpace, class Level>
 void restrictRescaled(const ExecSpace& space, Level& v, const Level& f) {
   PhaseScope timed(Phase::Restrict);
   using M = typename ExecSpace::memory_space;
-  using Lanes = RestrictLanes<T, M>;
-  const int* lo = v.nest.lo;
-  const int* nc = v.nest.nc;
-  Kokkos::parallel_for("wingbeat::refinement::RestrictLanes",
-                       Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left>>(
-                           space, {0, lo[1], lo[2]}, {Lanes::chunks(v.nest), lo[1] + nc[1], lo[2] + nc[2]}),
-                       Lanes{f.a.f, v.b.f, v.block, f.block, v.nest, T(1.0 / v.neqScale)});
-  Kokkos::parallel_for("wingbeat::refinement::RestrictPoint", coveredCells(space, v.nest),
-                       RestrictPoint<T, M>{v.b.f, v.a.f, v.block, v.nest});
+  using Means = RestrictLanes<T, M>;
+  using Points = RestrictPointLanes<T, M>;
+  Kokkos::parallel_for("wingbeat::refinement::RestrictLanes", coveredRowChunks<Means>(space, v.nest),
+                       Means{f.a.f, v.b.f, v.block, f.block, v.nest, T(1.0 / v.neqScale)});
+  Kokkos::parallel_for("wingbeat::refinement::RestrictPointLanes", coveredRowChunks<Points>(space, v.nest),
+                       Points{v.b.f, v.a.f, v.block, v.nest});
 }
 
 template <class T, class ExecSpace, class Level>

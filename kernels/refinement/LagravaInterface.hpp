@@ -37,9 +37,12 @@
 // tests/validation/test_RefinementTaylorGreen.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <algorithm>
+#include <type_traits>
 #include <vector>
 #include "kernels/lattice/D3Q27.hpp"
 #include "kernels/lattice/PdfField.hpp"
+#include "kernels/lattice/SimdPack.hpp"
 #include "kernels/lattice/Unroll.hpp"
 #include "kernels/refinement/HermiteLanes.hpp"
 #include "kernels/refinement/QuadraticChildWeights.hpp"
@@ -90,6 +93,11 @@ KOKKOS_INLINE_FUNCTION void scaleHermiteNonEquilibrium(T f[27], T scale) {
   }
 }
 
+/// Cells per work item of ExplodeRescaled and RestrictLanes: on CPUs up to 8 consecutive ones
+/// (one 256-bit register of floats per direction and stencil point); on GPUs one per thread.
+template <class MemSpace>
+inline constexpr int interfaceLanes = std::is_same_v<MemSpace, Kokkos::HostSpace> ? 8 : 1;
+
 /// Step 1, first pass (and Rohde's output): covered coarse cell = mean of its 8 children,
 /// Hermite non-equilibrium scaled by `scale` (1 / s_cf: coarse-consistent; 1: plain mean).
 template <class T, class MemSpace>
@@ -116,16 +124,18 @@ struct Restrict {
   }
 };
 
-/// Step 1, first pass of the rescaled scheme: Restrict on up to W = 8 consecutive covered
-/// cells of one x-row per work item (operator()(chunk, y, z)), lane l = cell lo[0] + W chunk + l.
-/// The means are taken per lane as in Restrict; the Hermite rescaling, the costly part, then
-/// runs over the W lanes (scaleHermiteNonEquilibriumLanes, vector loops on CPUs). Lanes past
-/// the row's end repeat its last cell and are not written. Equal to Restrict to round-off
+/// Step 1, first pass of the rescaled scheme: Restrict on up to W consecutive covered cells of
+/// one x-row per work item (operator()(chunk, y, z)), lane l = cell lo[0] + W chunk + l, W =
+/// interfaceLanes (8 on CPUs, 1 on GPUs). Per direction the 8 children of all lanes are 4 fine
+/// row pieces of 2 W cells, summed in pairs (pairSums: vector loads and a de-interleave); the
+/// Hermite rescaling then runs over the W lanes (scaleHermiteNonEquilibriumLanes). Lanes past
+/// the row's end read the fine cells that follow (inside the fine block) and are not written. Equal to Restrict to round-off
 /// (test: tests/kernels/test_InterfaceLanes.cpp).
 template <class T, class MemSpace>
 struct RestrictLanes {
   using view_type = typename PdfField<T, MemSpace>::view_type;
-  static constexpr int W = 8;
+  static constexpr int W = interfaceLanes<MemSpace>;
+  using V = typename Lanes<T, W>::type;
   view_type fine, coarse;
   Box coarseBox, fineBox;
   Nest nest;
@@ -136,18 +146,14 @@ struct RestrictLanes {
     const int x0 = nest.lo[0] + W * chunk;
     const int count = nest.lo[0] + nest.nc[0] - x0 < W ? nest.lo[0] + nest.nc[0] - x0 : W;
     const int by = nest.firstChild(y, 1), bz = nest.firstChild(z, 2);
-    int child[W];  // fine index of each lane's first child
-    for (int l = 0; l < W; ++l) child[l] = fineBox.index(nest.firstChild(x0 + (l < count ? l : count - 1), 0), by, bz);
+    const int child = fineBox.index(nest.firstChild(x0, 0), by, bz);
     const int sy = fineBox.nx, sz = fineBox.nx * fineBox.ny;
     T f[27][W];
-    for (int l = 0; l < W; ++l)
-      for (int n = 0; n < 27; ++n) {
-        T s = T(0);
-        for (int dz = 0; dz < 2; ++dz)
-          for (int dy = 0; dy < 2; ++dy)
-            for (int dx = 0; dx < 2; ++dx) s += fine(child[l] + dx + dy * sy + dz * sz, n);
-        f[n][l] = T(0.125) * s;
-      }
+    for (int n = 0; n < 27; ++n) {
+      const T* p = &fine(child, n);
+      const V s = pairSums<T, W>(p) + pairSums<T, W>(p + sy) + pairSums<T, W>(p + sz) + pairSums<T, W>(p + sy + sz);
+      lanesStore<T, W>(f[n], T(0.125) * s);
+    }
     if (scale != T(1)) scaleHermiteNonEquilibriumLanes<T, W>(f, scale);
     const int c0 = coarseBox.index(x0, y, z);
     for (int n = 0; n < 27; ++n)
@@ -194,6 +200,55 @@ struct RestrictPoint {
   }
 };
 
+/// RestrictPoint on up to W consecutive covered cells of one x-row per work item
+/// (operator()(chunk, y, z), as RestrictLanes): per direction the centre, y and z neighbours
+/// are vector loads of `mean` or `coarse` rows (a y or z neighbour row is covered for all lanes
+/// or none), the x neighbours vector loads of `mean` with the row's two end lanes taken from
+/// `coarse` where the covered block ends. Same sums in the same order as RestrictPoint, so
+/// equal to it to round-off (test: tests/kernels/test_InterfaceLanes.cpp). Reads `coarse`
+/// only at uncovered cells, so work items do not race with the covered cells they write.
+template <class T, class MemSpace>
+struct RestrictPointLanes {
+  using view_type = typename PdfField<T, MemSpace>::view_type;
+  static constexpr int W = interfaceLanes<MemSpace>;
+  using V = typename Lanes<T, W>::type;
+  view_type mean, coarse;
+  Box coarseBox;
+  Nest nest;
+  static int chunks(const Nest& nest) { return (nest.nc[0] + W - 1) / W; }
+  KOKKOS_INLINE_FUNCTION void operator()(int chunk, int y, int z) const {
+    const int x0 = nest.lo[0] + W * chunk;
+    const int count = nest.lo[0] + nest.nc[0] - x0 < W ? nest.lo[0] + nest.nc[0] - x0 : W;
+    const int c0 = coarseBox.index(x0, y, z), sy = coarseBox.nx, sz = coarseBox.nx * coarseBox.ny;
+    const bool ym = nest.covered(x0, y - 1, z), yp = nest.covered(x0, y + 1, z);
+    const bool zm = nest.covered(x0, y, z - 1), zp = nest.covered(x0, y, z + 1);
+    const bool xm0 = nest.covered(x0 - 1, y, z), xpEnd = nest.covered(x0 + count, y, z);
+    V w;  // 1 / (32 - k), k uncovered neighbours (see RestrictPoint)
+    for (int l = 0; l < W; ++l) {
+      const int k = !ym + !yp + !zm + !zp + (l == 0 && !xm0) + (l == count - 1 && !xpEnd);
+      setLane(w, l, T(1) / T(32 - k));
+    }
+    for (int n = 0; n < 27; ++n) {
+      const T* pm = &mean(c0, n);
+      const T* pc = &coarse(c0, n);
+      const V m = lanesLoad<T, W>(pm);
+      V xl = lanesLoad<T, W>(pm - 1), xr = lanesLoad<T, W>(pm + 1);
+      if (!xm0) setLane(xl, 0, pc[-1]);
+      if (!xpEnd) setLane(xr, count - 1, pc[count]);
+      V lap = T(-6) * m;
+      lap += xl;
+      lap += xr;
+      lap += lanesLoad<T, W>((ym ? pm : pc) - sy);
+      lap += lanesLoad<T, W>((yp ? pm : pc) + sy);
+      lap += lanesLoad<T, W>((zm ? pm : pc) - sz);
+      lap += lanesLoad<T, W>((zp ? pm : pc) + sz);
+      const V out = m - lap * w;
+      T* dst = &coarse(c0, n);
+      for (int l = 0; l < count; ++l) dst[l] = getLane(out, l);
+    }
+  }
+};
+
 /// Quadratic (triquadratic-Taylor, third-order) value of direction n of coarse field v at
 /// offset (ox, oy, oz) (coarse cells, +-1/4) from the centre of cell (px, py, pz):
 /// f0 + o . D f + 1/2 o . H o, D and H by central differences on the 19-point stencil.
@@ -213,50 +268,138 @@ KOKKOS_INLINE_FUNCTION auto quadraticProfile(const V& v, const Box& b, int px, i
          ox * oy * hxy + ox * oz * hxz + oy * oz * hyz;
 }
 
+/// The ring parents (ringCells) as runs of up to W cells, flattened (first coarse index,
+/// length, step) triples, the work items of ExplodeRescaled: runs along x (step 1) where the
+/// ring covers a row segment of two or more cells (the z and y faces), runs along y (step nx)
+/// of the cells that stand alone in their x-row (the x faces, two per row).
+inline std::vector<int> ringRuns(const Box& coarse, const Nest& nest, int W) {
+  const std::vector<int> ring = ringCells(coarse, nest);
+  std::vector<char> in(std::size_t(coarse.cells()), 0);
+  for (const int c : ring) in[std::size_t(c)] = 1;
+  const auto alone = [&](int c) {
+    const int x = c % coarse.nx;
+    return !(x > 0 && in[std::size_t(c - 1)]) && !(x + 1 < coarse.nx && in[std::size_t(c + 1)]);
+  };
+  std::vector<int> out;
+  const auto append = [&](int c, int step, bool sameLine) {
+    const std::size_t m = out.size();
+    if (m > 0 && sameLine && out[m - 1] == step && out[m - 2] < W && out[m - 3] + out[m - 2] * step == c)
+      ++out[m - 2];
+    else
+      out.insert(out.end(), {c, 1, step});
+  };
+  std::vector<int> walls;
+  for (const int c : ring) {
+    if (alone(c))
+      walls.push_back(c);
+    else
+      append(c, 1, c % coarse.nx != 0);
+  }
+  const auto yKey = [&](int c) {  // z, then x, then y
+    const long x = c % coarse.nx, y = (c / coarse.nx) % coarse.ny, z = c / (long(coarse.nx) * coarse.ny);
+    return (z * coarse.nx + x) * coarse.ny + y;
+  };
+  std::sort(walls.begin(), walls.end(), [&](int a, int b) { return yKey(a) < yKey(b); });
+  for (const int c : walls) append(c, coarse.nx, (c / coarse.nx) % coarse.ny != 0);
+  return out;
+}
+
 /// Step 3: rebuild every fine ghost cell from the coarse post-collision states `now` (t) and
 /// `next` (t+1), blended (1 - theta) now + theta next (linear in time), the quadratic profile
-/// in space (third order), then the Hermite non-equilibrium scaled by `scale` = s_cf. One work
-/// item per ring parent (ringCells(), kernels/refinement/RohdeInterface.hpp): its 19 stencil cells are located once; per direction
-/// the stencil values are blended in time (the profile is linear, so this equals blending the
-/// two profiles) and mapped to the 8 children by the constant table of QuadraticChildWeights.
-/// The children are the inner, contiguous index (f[27][8]), so the profile and the rescaling
-/// (scaleHermiteNonEquilibriumLanes) are 8-wide vector loops on CPUs; a GPU thread runs them
-/// scalar. Equal to evaluating quadraticProfile() per child to round-off
-/// (test: tests/kernels/test_InterfaceLanes.cpp).
-template <class T, class MemSpace>
+/// in space (third order), then the Hermite non-equilibrium scaled by `scale` = s_cf.
+/// One work item per run of up to W ring parents consecutive along x (ringRuns), the parents
+/// on W lanes: per direction, each stencil point is one contiguous W-wide load (and one blend),
+/// and the 8 children are 19 multiply-adds per lane with the constant table of
+/// QuadraticChildWeights (the profile is linear, so blending the stencil equals blending the
+/// two profiles); then the Hermite rescaling of each child over the lanes
+/// (scaleHermiteNonEquilibriumLanes). Why lanes over parents rather than over the 8 children:
+/// a stencil value of one parent feeds 8 children, so lanes over children broadcast it and
+/// gather the 19 points of 54 SoA planes per parent; lanes over an x-run read each plane's
+/// row with one vector load. Lanes past a short run are computed and not written. On GPUs (W = 1) a thread handles one parent. Equal to evaluating
+/// quadraticProfile() per child to round-off (test: tests/kernels/test_InterfaceLanes.cpp).
+template <class T, class MemSpace, int W = interfaceLanes<MemSpace>>
 struct ExplodeRescaled {
   using view_type = typename PdfField<T, MemSpace>::view_type;
   static constexpr int S = QuadraticStencilPoints::count, K = QuadraticChildWeights<T>::children;
+  using V = typename Lanes<T, W>::type;
   view_type now, next, fine;
-  Kokkos::View<const int*, MemSpace> parents;
+  Kokkos::View<const int*, MemSpace> runs;  ///< ringRuns(coarseBox, nest, W): (first, count, step)
   Box coarseBox, fineBox;
   Nest nest;
   T theta = 0, scale = 1;
   QuadraticChildWeights<T> weights{};
-  KOKKOS_INLINE_FUNCTION void operator()(int i) const {
-    const int p = parents(i);
-    const int px = p % coarseBox.nx, py = (p / coarseBox.nx) % coarseBox.ny, pz = p / (coarseBox.nx * coarseBox.ny);
-    int cell[S];
+  /// Work items: one per run.
+  static int items(const Kokkos::View<const int*, MemSpace>& runs) { return int(runs.extent(0) / 3); }
+  KOKKOS_INLINE_FUNCTION void operator()(int r) const {
+    const int first = runs(3 * r), count = runs(3 * r + 1), step = runs(3 * r + 2);
+    int off[S];
     for (int s = 0; s < S; ++s) {
       int d[3];
       QuadraticStencilPoints::offset(s, d);
-      cell[s] = coarseBox.index(px + d[0], py + d[1], pz + d[2]);
+      off[s] = d[0] + coarseBox.nx * (d[1] + coarseBox.ny * d[2]);
     }
-    T f[27][K];
+    T f[K][27][W];
     for (int n = 0; n < 27; ++n) {
-      T v[S];
-      for (int s = 0; s < S; ++s) v[s] = now(cell[s], n);
-      if (theta != T(0))
-        for (int s = 0; s < S; ++s) v[s] += theta * (next(cell[s], n) - v[s]);
-      weights.apply(v, f[n]);
-    }
-    scaleHermiteNonEquilibriumLanes<T, K>(f, scale);
-    const int bx = nest.firstChild(px, 0), by = nest.firstChild(py, 1), bz = nest.firstChild(pz, 2);
-    for (int k = 0; k < K; ++k) {
-      const int g = fineBox.index(bx + (k & 1), by + ((k >> 1) & 1), bz + ((k >> 2) & 1));
+      V v[S];
+      if (step == 1)
+        loadRow(first, off, n, v);
+      else
+        loadColumn(first, count, step, off, n, v);
       WINGBEAT_UNROLL
-      for (int n = 0; n < 27; ++n) fine(g, n) = f[n][k];
+      for (int k = 0; k < K; ++k) lanesStore<T, W>(f[k][n], childValues(v, k));
     }
+    for (int k = 0; k < K; ++k) scaleHermiteNonEquilibriumLanes<T, W>(f[k], scale);
+    store(first, count, step == 1 ? 1 : fineBox.nx, f);
+  }
+  /// v[s]: direction n at stencil point s on the lanes of an x-run, blended in time. Lanes past
+  /// a short run read the cells that follow it: inside the block's storage (the ring's stencil
+  /// lies inside the block; PdfField keeps a guard after the last plane), never written.
+  KOKKOS_INLINE_FUNCTION void loadRow(int first, const int off[S], int n, V v[S]) const {
+    WINGBEAT_UNROLL
+    for (int s = 0; s < S; ++s) v[s] = lanesLoad<T, W>(&now(first + off[s], n));
+    if (theta == T(0)) return;
+    WINGBEAT_UNROLL
+    for (int s = 0; s < S; ++s) v[s] += theta * (lanesLoad<T, W>(&next(first + off[s], n)) - v[s]);
+  }
+  /// As loadRow for a run along y (cells `step` apart); lanes past the run repeat its last cell.
+  KOKKOS_INLINE_FUNCTION void loadColumn(int first, int count, int step, const int off[S], int n, V v[S]) const {
+    std::ptrdiff_t at[W];
+    for (int l = 0; l < W; ++l) at[l] = std::ptrdiff_t(step) * (l < count ? l : count - 1);
+    WINGBEAT_UNROLL
+    for (int s = 0; s < S; ++s) {
+      const T* a = &now(first + off[s], n);
+      V c;
+      for (int l = 0; l < W; ++l) setLane(c, l, a[at[l]]);
+      if (theta != T(0)) {
+        const T* b = &next(first + off[s], n);
+        V d;
+        for (int l = 0; l < W; ++l) setLane(d, l, b[at[l]]);
+        c += theta * (d - c);
+      }
+      v[s] = c;
+    }
+  }
+  /// sum_s w[s][k] v[s]: child k on every lane.
+  KOKKOS_INLINE_FUNCTION V childValues(const V v[S], int k) const {
+    V out = weights.w[0][k] * v[0];
+    WINGBEAT_UNROLL
+    for (int s = 1; s < S; ++s) out += weights.w[s][k] * v[s];
+    return out;
+  }
+  /// The children of lane l: 2 l fine cells of `fineStep` (x-run: 1, y-run: fine nx) on from
+  /// the run's first child, child k at + (k & 1) along x, + (k >> 1 & 1) y, + (k >> 2 & 1) z.
+  KOKKOS_INLINE_FUNCTION void store(int first, int count, int fineStep, const T f[K][27][W]) const {
+    const int px = first % coarseBox.nx, py = (first / coarseBox.nx) % coarseBox.ny, pz = first / (coarseBox.nx * coarseBox.ny);
+    const int child = fineBox.index(nest.firstChild(px, 0), nest.firstChild(py, 1), nest.firstChild(pz, 2));
+    const int sy = fineBox.nx, sz = fineBox.nx * fineBox.ny;
+    for (int k = 0; k < K; k += 2)
+      for (int n = 0; n < 27; ++n) {
+        const int g = child + ((k >> 1) & 1) * sy + ((k >> 2) & 1) * sz;
+        for (int l = 0; l < count; ++l) {
+          fine(g + 2 * l * fineStep, n) = f[k][n][l];
+          fine(g + 2 * l * fineStep + 1, n) = f[k + 1][n][l];
+        }
+      }
   }
 };
 

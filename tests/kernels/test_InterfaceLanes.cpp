@@ -1,18 +1,19 @@
-// Tests: kernels/refinement/LagravaInterface.hpp (ExplodeRescaled, RestrictLanes), QuadraticChildWeights.hpp,
+// Tests: kernels/refinement/LagravaInterface.hpp (ExplodeRescaled, RestrictLanes, RestrictPointLanes), QuadraticChildWeights.hpp,
 // HermiteLanes.hpp — the lane form of the rescaled explosion (constant 19 x 8 weight table,
 // time blend of the stencil, Hermite rescaling over 8 lanes) equals the direct per-child
 // form (tests/kernels/ExplodeRescaledReference.hpp) on random coarse fields, both time
 // levels and a non-trivial rescaling, to round-off: max |difference| below 1e-6 (float) and
 // 1e-13 (double) of the field's largest |f~|. The weight table reproduces the profile of a
 // quadratic exactly (weights of the constant, linear and quadratic monomials). RestrictLanes
-// (8 covered cells of an x-row per work item, partial last chunk included) equals Restrict
-// to the same tolerances.
+// and RestrictPointLanes (8 covered cells of an x-row per work item, partial last chunk
+// included) equal Restrict and RestrictPoint to the same tolerances.
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include "tests/kernels/NestOf.hpp"
+#include "kernels/lattice/DeviceIndexList.hpp"
 #include "kernels/refinement/LagravaInterface.hpp"
 #include "tests/kernels/ExplodeRescaledReference.hpp"
 
@@ -35,7 +36,8 @@ double maxDifference(const V& a, const V& b, double& written) {
   return err;
 }
 
-template <class T>
+/// W: lanes (ring parents of one x-run) per work item: the CPU width, or 1 as on GPUs.
+template <class T, int W = interfaceLanes<Kokkos::DefaultExecutionSpace::memory_space>>
 double laneVsReferenceError(double theta, double scale) {
   using Exec = Kokkos::DefaultExecutionSpace;
   using Mem = Exec::memory_space;
@@ -61,10 +63,11 @@ double laneVsReferenceError(double theta, double scale) {
   auto hr = Kokkos::create_mirror_view(parents);
   for (std::size_t i = 0; i < rp.size(); ++i) hr(i) = rp[i];
   Kokkos::deep_copy(parents, hr);
-  const auto range = Kokkos::RangePolicy<Exec>(0, rp.size());
-  Kokkos::parallel_for("test::explodeLanes", range,
-                       ExplodeRescaled<T, Mem>{now.f, next.f, lanes.f, parents, coarse, fine, nest, T(theta), T(scale)});
-  Kokkos::parallel_for("test::explodeReference", range,
+  using Lanes = ExplodeRescaled<T, Mem, W>;
+  const auto runs = wingbeat::kernels::toDevice<Mem>("runs", ringRuns(coarse, nest, W));
+  Kokkos::parallel_for("test::explodeLanes", Kokkos::RangePolicy<Exec>(0, Lanes::items(runs)),
+                       Lanes{now.f, next.f, lanes.f, runs, coarse, fine, nest, T(theta), T(scale)});
+  Kokkos::parallel_for("test::explodeReference", Kokkos::RangePolicy<Exec>(0, rp.size()),
                        wingbeat::test::ExplodeRescaledReference<T, Mem>{now.f, next.f, ref.f, parents, coarse, fine, nest,
                                                                         T(theta), T(scale)});
   Kokkos::fence();
@@ -86,6 +89,13 @@ TEST(ExplodeLanes, DoubleEqualsPerChildFormToRoundOff) {
   EXPECT_LT(laneVsReferenceError<double>(0.0, 0.44), 1e-13);
   EXPECT_LT(laneVsReferenceError<double>(0.5, 0.44), 1e-13);
   EXPECT_LT(laneVsReferenceError<double>(0.5, 1.0), 1e-13);
+}
+
+// The ring has x-runs of 7 (y, z faces) and y-runs of 4 (x faces): full and partial work items.
+TEST(ExplodeLanes, EveryLaneCountGivesThePerChildForm) {
+  EXPECT_LT((laneVsReferenceError<double, 1>(0.5, 0.44)), 1e-13);
+  EXPECT_LT((laneVsReferenceError<double, 4>(0.5, 0.44)), 1e-13);
+  EXPECT_LT((laneVsReferenceError<double, 16>(0.5, 0.44)), 1e-13);
 }
 
 // sum_s w[s][k] p(d_s) = p(o_k) for p in {1, x, y, z, x^2, y^2, z^2, xy, xz, yz}.
@@ -154,4 +164,51 @@ TEST(RestrictLanes, EqualsPerCellFormToRoundOff) {
   EXPECT_LT(restrictLanesError<float>(1.0 / 0.44), 1e-6);
   EXPECT_LT(restrictLanesError<float>(1.0), 1e-6);
   EXPECT_LT(restrictLanesError<double>(1.0 / 0.44), 1e-13);
+}
+
+namespace {
+
+/// RestrictPointLanes against RestrictPoint (the per-cell form) on random `mean` and `coarse`
+/// fields; the covered x extent 11 leaves a partial last chunk, and every face of the covered
+/// block has uncovered neighbours.
+template <class T>
+double restrictPointLanesError() {
+  using Exec = Kokkos::DefaultExecutionSpace;
+  using Mem = Exec::memory_space;
+  const Box coarse{17, 9, 8};
+  const Nest nest = wingbeat::test::nestOf({3, 2, 3}, {11, 4, 3});
+  PdfField<T, Mem> mean("mean", coarse), lanes("lanes", coarse), ref("ref", coarse);
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  for (PdfField<T, Mem>* p : {&mean, &lanes}) {
+    auto h = Kokkos::create_mirror_view(p->storage);
+    for (std::size_t i = 0; i < h.extent(0); ++i) h(i) = T(0);
+    for (int n = 0; n < 27; ++n)
+      for (int c = 0; c < int(coarse.cells()); ++c) h(PdfField<T, Mem>::guard + n * p->stride + c) = T(D3Q27::w(n) * 0.05 * d(gen));
+    Kokkos::deep_copy(p->storage, h);
+  }
+  Kokkos::deep_copy(ref.storage, lanes.storage);
+  const double fieldScale = 0.05 * D3Q27::w(D3Q27::rest);
+  Kokkos::parallel_for("test::restrictPointLanes",
+                       Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>({0, nest.lo[1], nest.lo[2]},
+                                                                    {RestrictPointLanes<T, Mem>::chunks(nest), nest.lo[1] + nest.nc[1],
+                                                                     nest.lo[2] + nest.nc[2]}),
+                       RestrictPointLanes<T, Mem>{mean.f, lanes.f, coarse, nest});
+  Kokkos::parallel_for("test::restrictPointReference",
+                       Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>({nest.lo[0], nest.lo[1], nest.lo[2]},
+                                                                    {nest.lo[0] + nest.nc[0], nest.lo[1] + nest.nc[1],
+                                                                     nest.lo[2] + nest.nc[2]}),
+                       RestrictPoint<T, Mem>{mean.f, ref.f, coarse, nest});
+  Kokkos::fence();
+  double written = 0;
+  const double err = maxDifference(lanes.storage, ref.storage, written);
+  EXPECT_GT(written, 1e-3 * fieldScale);
+  return err / fieldScale;
+}
+
+}  // namespace
+
+TEST(RestrictLanes, PointValuesEqualPerCellFormToRoundOff) {
+  EXPECT_LT(restrictPointLanesError<float>(), 1e-6);
+  EXPECT_LT(restrictPointLanesError<double>(), 1e-13);
 }

@@ -362,12 +362,10 @@ TEST(RefinementKernels, RescaledTransfersAreExactForQuadraticFields) {
   PdfField<double, Mem> out("out", fine);
   const auto rp = ringCells(coarse, nest);
   ASSERT_EQ(8 * rp.size(), gh.size());  // every ghost cell is a child of one ring parent
-  Kokkos::View<int*, Mem> parents("parents", rp.size());
-  auto hr = Kokkos::create_mirror_view(parents);
-  for (std::size_t i = 0; i < rp.size(); ++i) hr(i) = rp[i];
-  Kokkos::deep_copy(parents, hr);
-  Kokkos::parallel_for("test::explodeRescaled", Kokkos::RangePolicy<Exec>(0, rp.size()),
-                       ExplodeRescaled<double, Mem>{now.f, next.f, out.f, parents, coarse, fine, nest, 0.5, 1.0});
+  using Rescaled = ExplodeRescaled<double, Mem>;
+  const auto runs = wingbeat::kernels::toDevice<Mem>("runs", ringRuns(coarse, nest, interfaceLanes<Mem>));
+  Kokkos::parallel_for("test::explodeRescaled", Kokkos::RangePolicy<Exec>(0, Rescaled::items(runs)),
+                       Rescaled{now.f, next.f, out.f, runs, coarse, fine, nest, 0.5, 1.0});
   // restrict: plain means into `mean`, point values into `now` (covered cells)
   const auto covered = Kokkos::MDRangePolicy<Exec, Kokkos::Rank<3>>(
       {nest.lo[0], nest.lo[1], nest.lo[2]}, {nest.lo[0] + nest.nc[0], nest.lo[1] + nest.nc[1], nest.lo[2] + nest.nc[2]});
