@@ -114,6 +114,26 @@ KOKKOS_INLINE_FUNCTION void lanesStore(S* p, const typename Lanes<S, W>::type& v
 }
 
 
+/// p[2 l] = a[l], p[2 l + 1] = b[l] for the W lanes: 2 W consecutive values (an interleave
+/// and two vector stores on CPUs).
+template <class S, int W>
+KOKKOS_INLINE_FUNCTION void interleaveStore(S* p, const typename Lanes<S, W>::type& a, const typename Lanes<S, W>::type& b) {
+#if defined(WINGBEAT_HAVE_HOST_PACKS)
+  if constexpr (W > 1) {
+    using V = typename Lanes<S, W>::type;
+    [&]<int... I>(std::integer_sequence<int, I...>) {
+      lanesStore<S, W>(p, V(__builtin_shufflevector(a, b, (I / 2 + (I % 2) * W)...)));
+      lanesStore<S, W>(p + W, V(__builtin_shufflevector(a, b, (W / 2 + I / 2 + (I % 2) * W)...)));
+    }(std::make_integer_sequence<int, W>{});
+    return;
+  }
+#endif
+  for (int l = 0; l < W; ++l) {
+    p[2 * l] = getLane(a, l);
+    p[2 * l + 1] = getLane(b, l);
+  }
+}
+
 /// out[l] = p[2 l] + p[2 l + 1] for the W lanes: the sum of each pair of 2 W consecutive values
 /// (two vector loads and an even/odd de-interleave on CPUs).
 template <class S, int W>

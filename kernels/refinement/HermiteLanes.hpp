@@ -10,6 +10,7 @@
 #pragma once
 #include <Kokkos_Core.hpp>
 #include "kernels/lattice/D3Q27.hpp"
+#include "kernels/lattice/Unroll.hpp"
 
 namespace wingbeat::kernels::refinement {
 
@@ -18,6 +19,7 @@ KOKKOS_INLINE_FUNCTION void scaleHermiteNonEquilibriumLanes(T f[27][W], T scale)
   T drho[W], jx[W], jy[W], jz[W], pxx[W], pyy[W], pzz[W], pxy[W], pxz[W], pyz[W];
   for (int l = 0; l < W; ++l)
     drho[l] = jx[l] = jy[l] = jz[l] = pxx[l] = pyy[l] = pzz[l] = pxy[l] = pxz[l] = pyz[l] = T(0);
+  WINGBEAT_UNROLL
   for (int n = 0; n < 27; ++n) {
     const T cx = T(D3Q27::cx(n)), cy = T(D3Q27::cy(n)), cz = T(D3Q27::cz(n));
     for (int l = 0; l < W; ++l) {
@@ -47,6 +49,7 @@ KOKKOS_INLINE_FUNCTION void scaleHermiteNonEquilibriumLanes(T f[27][W], T scale)
     pxz[l] = pxz[l] - jx[l] * jz[l] * rinv;
     pyz[l] = pyz[l] - jy[l] * jz[l] * rinv;
   }
+  WINGBEAT_UNROLL
   for (int n = 0; n < 27; ++n) {
     const T cx = T(D3Q27::cx(n)), cy = T(D3Q27::cy(n)), cz = T(D3Q27::cz(n)), kw = k * T(D3Q27::w(n));
     for (int l = 0; l < W; ++l) {

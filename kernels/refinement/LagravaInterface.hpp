@@ -395,6 +395,10 @@ struct ExplodeRescaled {
     for (int k = 0; k < K; k += 2)
       for (int n = 0; n < 27; ++n) {
         const int g = child + ((k >> 1) & 1) * sy + ((k >> 2) & 1) * sz;
+        if (fineStep == 1 && count == W) {
+          interleaveStore<T, W>(&fine(g, n), lanesLoad<T, W>(f[k][n]), lanesLoad<T, W>(f[k + 1][n]));
+          continue;
+        }
         for (int l = 0; l < count; ++l) {
           fine(g + 2 * l * fineStep, n) = f[k][n][l];
           fine(g + 2 * l * fineStep + 1, n) = f[k + 1][n][l];
