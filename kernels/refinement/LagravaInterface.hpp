@@ -45,7 +45,7 @@
 #include "kernels/lattice/SimdPack.hpp"
 #include "kernels/lattice/Unroll.hpp"
 #include "kernels/refinement/HermiteLanes.hpp"
-#include "kernels/refinement/QuadraticChildWeights.hpp"
+#include "kernels/refinement/QuadraticChildren.hpp"
 #include "kernels/refinement/RohdeInterface.hpp"
 
 namespace wingbeat::kernels::refinement {
@@ -309,25 +309,24 @@ inline std::vector<int> ringRuns(const Box& coarse, const Nest& nest, int W) {
 /// in space (third order), then the Hermite non-equilibrium scaled by `scale` = s_cf.
 /// One work item per run of up to W ring parents consecutive along x (ringRuns), the parents
 /// on W lanes: per direction, each stencil point is one contiguous W-wide load (and one blend),
-/// and the 8 children are 19 multiply-adds per lane with the constant table of
-/// QuadraticChildWeights (the profile is linear, so blending the stencil equals blending the
-/// two profiles); then the Hermite rescaling of each child over the lanes
-/// (scaleHermiteNonEquilibriumLanes). Why lanes over parents rather than over the 8 children:
-/// a stencil value of one parent feeds 8 children, so lanes over children broadcast it and
-/// gather the 19 points of 54 SoA planes per parent; lanes over an x-run read each plane's
-/// row with one vector load. Lanes past a short run are computed and not written. On GPUs (W = 1) a thread handles one parent. Equal to evaluating
-/// quadraticProfile() per child to round-off (test: tests/kernels/test_InterfaceLanes.cpp).
+/// and the 8 children come from quadraticChildren (QuadraticChildren.hpp) on the lanes (the
+/// profile is linear, so blending the stencil equals blending the two profiles); then the
+/// Hermite rescaling of each child over the lanes (scaleHermiteNonEquilibriumLanes).
+/// Why lanes over parents rather than over the 8 children: a stencil value of one parent feeds
+/// 8 children, so lanes over children broadcast it and gather the 19 points of 54 SoA planes
+/// per parent; lanes over an x-run read each plane's row with one vector load. Lanes past a
+/// short run are computed and not written. On GPUs (W = 1) a thread handles one parent.
+/// Equal to evaluating quadraticProfile() per child to round-off (test: tests/kernels/test_InterfaceLanes.cpp).
 template <class T, class MemSpace, int W = interfaceLanes<MemSpace>>
 struct ExplodeRescaled {
   using view_type = typename PdfField<T, MemSpace>::view_type;
-  static constexpr int S = QuadraticStencilPoints::count, K = QuadraticChildWeights<T>::children;
+  static constexpr int S = QuadraticStencilPoints::count, K = 8;
   using V = typename Lanes<T, W>::type;
   view_type now, next, fine;
   Kokkos::View<const int*, MemSpace> runs;  ///< ringRuns(coarseBox, nest, W): (first, count, step)
   Box coarseBox, fineBox;
   Nest nest;
   T theta = 0, scale = 1;
-  QuadraticChildWeights<T> weights{};
   /// Work items: one per run.
   static int items(const Kokkos::View<const int*, MemSpace>& runs) { return int(runs.extent(0) / 3); }
   KOKKOS_INLINE_FUNCTION void operator()(int r) const {
@@ -345,8 +344,9 @@ struct ExplodeRescaled {
         loadRow(first, off, n, v);
       else
         loadColumn(first, count, step, off, n, v);
-      WINGBEAT_UNROLL
-      for (int k = 0; k < K; ++k) lanesStore<T, W>(f[k][n], childValues(v, k));
+      V children[K];
+      quadraticChildren<T>(v, children);
+      for (int k = 0; k < K; ++k) lanesStore<T, W>(f[k][n], children[k]);
     }
     for (int k = 0; k < K; ++k) scaleHermiteNonEquilibriumLanes<T, W>(f[k], scale);
     store(first, count, step == 1 ? 1 : fineBox.nx, f);
@@ -378,13 +378,6 @@ struct ExplodeRescaled {
       }
       v[s] = c;
     }
-  }
-  /// sum_s w[s][k] v[s]: child k on every lane.
-  KOKKOS_INLINE_FUNCTION V childValues(const V v[S], int k) const {
-    V out = weights.w[0][k] * v[0];
-    WINGBEAT_UNROLL
-    for (int s = 1; s < S; ++s) out += weights.w[s][k] * v[s];
-    return out;
   }
   /// The children of lane l: 2 l fine cells of `fineStep` (x-run: 1, y-run: fine nx) on from
   /// the run's first child, child k at + (k & 1) along x, + (k >> 1 & 1) y, + (k >> 2 & 1) z.

@@ -1,9 +1,9 @@
-// Tests: kernels/refinement/LagravaInterface.hpp (ExplodeRescaled, RestrictLanes, RestrictPointLanes), QuadraticChildWeights.hpp,
-// HermiteLanes.hpp — the lane form of the rescaled explosion (constant 19 x 8 weight table,
-// time blend of the stencil, Hermite rescaling over 8 lanes) equals the direct per-child
+// Tests: kernels/refinement/LagravaInterface.hpp (ExplodeRescaled, RestrictLanes, RestrictPointLanes),
+// QuadraticChildren.hpp, HermiteLanes.hpp — the lane form of the rescaled explosion (parents
+// of an x- or y-run on the lanes, time blend of the stencil, Hermite rescaling over the lanes) equals the direct per-child
 // form (tests/kernels/ExplodeRescaledReference.hpp) on random coarse fields, both time
 // levels and a non-trivial rescaling, to round-off: max |difference| below 1e-6 (float) and
-// 1e-13 (double) of the field's largest |f~|. The weight table reproduces the profile of a
+// 1e-13 (double) of the field's largest |f~|. quadraticChildren reproduces the profile of a
 // quadratic exactly (weights of the constant, linear and quadratic monomials). RestrictLanes
 // and RestrictPointLanes (8 covered cells of an x-row per work item, partial last chunk
 // included) equal Restrict and RestrictPoint to the same tolerances.
@@ -98,25 +98,26 @@ TEST(ExplodeLanes, EveryLaneCountGivesThePerChildForm) {
   EXPECT_LT((laneVsReferenceError<double, 16>(0.5, 0.44)), 1e-13);
 }
 
-// sum_s w[s][k] p(d_s) = p(o_k) for p in {1, x, y, z, x^2, y^2, z^2, xy, xz, yz}.
-TEST(ExplodeLanes, WeightTableIsTheQuadraticProfile) {
-  const QuadraticChildWeights<double> w;
-  for (int k = 0; k < 8; ++k) {
-    double o[3];
-    for (int a = 0; a < 3; ++a) o[a] = QuadraticChildWeights<double>::childOffset(k, a);
-    for (int m = 0; m < 10; ++m) {
-      const auto mono = [m](const double x[3]) {
-        const int i[10][2] = {{-1, -1}, {0, -1}, {1, -1}, {2, -1}, {0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
-        return (i[m][0] < 0 ? 1.0 : x[i[m][0]]) * (i[m][1] < 0 ? 1.0 : x[i[m][1]]);
-      };
-      double s = 0;
-      for (int p = 0; p < QuadraticStencilPoints::count; ++p) {
-        int d[3];
-        QuadraticStencilPoints::offset(p, d);
-        const double x[3] = {double(d[0]), double(d[1]), double(d[2])};
-        s += w.w[p][k] * mono(x);
-      }
-      EXPECT_NEAR(s, mono(o), 1e-15) << "child " << k << " monomial " << m;
+// quadraticChildren of the stencil values p(d_s) gives p(o_k) at every child, for p in
+// {1, x, y, z, x^2, y^2, z^2, xy, xz, yz}: the profile is exact for quadratics.
+TEST(ExplodeLanes, ChildrenOfAQuadraticAreExact) {
+  for (int m = 0; m < 10; ++m) {
+    const auto mono = [m](const double x[3]) {
+      const int i[10][2] = {{-1, -1}, {0, -1}, {1, -1}, {2, -1}, {0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}};
+      return (i[m][0] < 0 ? 1.0 : x[i[m][0]]) * (i[m][1] < 0 ? 1.0 : x[i[m][1]]);
+    };
+    double v[QuadraticStencilPoints::count], out[8];
+    for (int p = 0; p < QuadraticStencilPoints::count; ++p) {
+      int d[3];
+      QuadraticStencilPoints::offset(p, d);
+      const double x[3] = {double(d[0]), double(d[1]), double(d[2])};
+      v[p] = mono(x);
+    }
+    quadraticChildren<double>(v, out);
+    for (int k = 0; k < 8; ++k) {
+      double o[3];
+      for (int a = 0; a < 3; ++a) o[a] = QuadraticStencilPoints::childOffset(k, a);
+      EXPECT_NEAR(out[k], mono(o), 1e-15) << "child " << k << " monomial " << m;
     }
   }
 }
