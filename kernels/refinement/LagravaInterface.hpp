@@ -124,13 +124,24 @@ struct Restrict {
   }
 };
 
+/// Work item (chunk, y, z) of the restriction's lane kernels: up to W consecutive covered
+/// cells x0 ... x0 + count - 1 of the x-row (y, z).
+template <int W>
+struct CoveredRowChunk {
+  int x0, count;
+  KOKKOS_INLINE_FUNCTION CoveredRowChunk(const Nest& nest, int chunk)
+      : x0(nest.lo[0] + W * chunk), count(nest.lo[0] + nest.nc[0] - x0 < W ? nest.lo[0] + nest.nc[0] - x0 : W) {}
+  /// Work items along x: ceil(nc[0] / W).
+  static int chunks(const Nest& nest) { return (nest.nc[0] + W - 1) / W; }
+};
+
 /// Step 1, first pass of the rescaled scheme: Restrict on up to W consecutive covered cells of
 /// one x-row per work item (operator()(chunk, y, z)), lane l = cell lo[0] + W chunk + l, W =
 /// interfaceLanes (8 on CPUs, 1 on GPUs). Per direction the 8 children of all lanes are 4 fine
 /// row pieces of 2 W cells, summed in pairs (pairSums: vector loads and a de-interleave); the
 /// Hermite rescaling then runs over the W lanes (scaleHermiteNonEquilibriumLanes). Lanes past
-/// the row's end read the fine cells that follow (inside the fine block) and are not written. Equal to Restrict to round-off
-/// (test: tests/kernels/test_InterfaceLanes.cpp).
+/// the row's end read the fine cells that follow (inside the fine block) and are not written.
+/// Equal to Restrict to round-off (test: tests/kernels/test_InterfaceLanes.cpp).
 template <class T, class MemSpace>
 struct RestrictLanes {
   using view_type = typename PdfField<T, MemSpace>::view_type;
@@ -140,11 +151,9 @@ struct RestrictLanes {
   Box coarseBox, fineBox;
   Nest nest;
   T scale = 1;
-  /// Work items along x: ceil(nc[0] / W).
-  static int chunks(const Nest& nest) { return (nest.nc[0] + W - 1) / W; }
+  static int chunks(const Nest& nest) { return CoveredRowChunk<W>::chunks(nest); }
   KOKKOS_INLINE_FUNCTION void operator()(int chunk, int y, int z) const {
-    const int x0 = nest.lo[0] + W * chunk;
-    const int count = nest.lo[0] + nest.nc[0] - x0 < W ? nest.lo[0] + nest.nc[0] - x0 : W;
+    const auto [x0, count] = CoveredRowChunk<W>(nest, chunk);
     const int by = nest.firstChild(y, 1), bz = nest.firstChild(z, 2);
     const int child = fineBox.index(nest.firstChild(x0, 0), by, bz);
     const int sy = fineBox.nx, sz = fineBox.nx * fineBox.ny;
@@ -215,10 +224,9 @@ struct RestrictPointLanes {
   view_type mean, coarse;
   Box coarseBox;
   Nest nest;
-  static int chunks(const Nest& nest) { return (nest.nc[0] + W - 1) / W; }
+  static int chunks(const Nest& nest) { return CoveredRowChunk<W>::chunks(nest); }
   KOKKOS_INLINE_FUNCTION void operator()(int chunk, int y, int z) const {
-    const int x0 = nest.lo[0] + W * chunk;
-    const int count = nest.lo[0] + nest.nc[0] - x0 < W ? nest.lo[0] + nest.nc[0] - x0 : W;
+    const auto [x0, count] = CoveredRowChunk<W>(nest, chunk);
     const int c0 = coarseBox.index(x0, y, z), sy = coarseBox.nx, sz = coarseBox.nx * coarseBox.ny;
     const bool ym = nest.covered(x0, y - 1, z), yp = nest.covered(x0, y + 1, z);
     const bool zm = nest.covered(x0, y, z - 1), zp = nest.covered(x0, y, z + 1);
