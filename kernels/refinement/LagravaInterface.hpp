@@ -257,25 +257,6 @@ struct RestrictPointLanes {
   }
 };
 
-/// Quadratic (triquadratic-Taylor, third-order) value of direction n of coarse field v at
-/// offset (ox, oy, oz) (coarse cells, +-1/4) from the centre of cell (px, py, pz):
-/// f0 + o . D f + 1/2 o . H o, D and H by central differences on the 19-point stencil.
-template <class V>
-KOKKOS_INLINE_FUNCTION auto quadraticProfile(const V& v, const Box& b, int px, int py, int pz, int n,
-                                             typename V::value_type ox, typename V::value_type oy,
-                                             typename V::value_type oz) {
-  using T = typename V::non_const_value_type;
-  const auto at = [&](int dx, int dy, int dz) -> T { return v(b.index(px + dx, py + dy, pz + dz), n); };
-  const T f0 = at(0, 0, 0);
-  const T xp = at(1, 0, 0), xm = at(-1, 0, 0), yp = at(0, 1, 0), ym = at(0, -1, 0), zp = at(0, 0, 1), zm = at(0, 0, -1);
-  const T hxy = T(0.25) * (at(1, 1, 0) - at(1, -1, 0) - at(-1, 1, 0) + at(-1, -1, 0));
-  const T hxz = T(0.25) * (at(1, 0, 1) - at(1, 0, -1) - at(-1, 0, 1) + at(-1, 0, -1));
-  const T hyz = T(0.25) * (at(0, 1, 1) - at(0, 1, -1) - at(0, -1, 1) + at(0, -1, -1));
-  return f0 + T(0.5) * (ox * (xp - xm) + oy * (yp - ym) + oz * (zp - zm)) +
-         T(0.5) * (ox * ox * (xp - T(2) * f0 + xm) + oy * oy * (yp - T(2) * f0 + ym) + oz * oz * (zp - T(2) * f0 + zm)) +
-         ox * oy * hxy + ox * oz * hxz + oy * oz * hyz;
-}
-
 /// The ring parents (ringCells) as runs of up to W cells, flattened (first coarse index,
 /// length, step) triples, the work items of ExplodeRescaled: runs along x (step 1) where the
 /// ring covers a row segment of two or more cells (the z and y faces), runs along y (step nx)
@@ -324,7 +305,7 @@ inline std::vector<int> ringRuns(const Box& coarse, const Nest& nest, int W) {
 /// 8 children, so lanes over children broadcast it and gather the 19 points of 54 SoA planes
 /// per parent; lanes over an x-run read each plane's row with one vector load. Lanes past a
 /// short run are computed and not written. On GPUs (W = 1) a thread handles one parent.
-/// Equal to evaluating quadraticProfile() per child to round-off (test: tests/kernels/test_InterfaceLanes.cpp).
+/// Equal to the per-child evaluation of the profile to round-off (test: tests/kernels/test_InterfaceLanes.cpp).
 template <class T, class MemSpace, int W = interfaceLanes<MemSpace>>
 struct ExplodeRescaled {
   using view_type = typename PdfField<T, MemSpace>::view_type;

@@ -1,4 +1,4 @@
-// Implements: the quadratic Taylor profile about a coarse parent (quadraticProfile in
+// Implements: the quadratic Taylor profile about a coarse parent (the rescaled explosion of
 // LagravaInterface.hpp: f0 + o . D f + 1/2 o . H o, D and H by central differences incl. the
 // mixed ones) at its 8 children, offsets o = (s_x, s_y, s_z) / 4 coarse cells, s = +-1:
 //   child(s) = c + s_x G_x + s_y G_y + s_z G_z + s_x s_y M_xy + s_x s_z M_xz + s_y s_z M_yz,
