@@ -2,12 +2,15 @@
 // (kernels/stream/StreamCollide.hpp). A slab of the lattice is stored with one ghost plane
 // below (z = 0) and one above (z = nz - 1) its own planes. A cell of the first own plane pulls
 // from the ghost plane below only the 9 populations with c_z = +1, one of the last own plane
-// from the ghost plane above only the 9 with c_z = -1; so a face exchange moves 9 populations
-// per face cell. Pack copies, in one kernel, the populations that leave through both faces
-// (c_z = -1 of the first own plane, c_z = +1 of the last) into one buffer, per face
-// direction-major with the cell index x + nx y fastest; unpack writes a received buffer into
-// the two ghost planes. Buffer length: 2 x 9 nx ny values. One kernel per direction of
-// transfer keeps the thread synchronisations per step at two. No communication here (that is the caller's,
+// from the ghost plane above only the 9 with c_z = -1; so a bulk-only face exchange moves 9
+// populations per face cell (ZCrossing). Moving bodies also read whole neighbour cells across
+// the face (interpolated bounce-back, refill), so their exchange moves all 27 (allDirections).
+// Pack copies, in one kernel, the chosen populations of the two planes that leave through the
+// faces into one buffer, per face direction-major with the cell index x + nx y fastest; unpack
+// writes a received buffer into the two ghost planes. A plane index < 0 leaves that half of
+// the buffer untouched (a slab face on a real box face has no neighbour). Buffer length:
+// 2 x (directions) x nx ny values. One kernel per direction of transfer keeps the thread
+// synchronisations per exchange at two. No communication here (that is the caller's,
 // src/parallel/mpi/). Units: lattice. Test: tests/kernels/test_HaloPack.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
@@ -17,28 +20,33 @@
 
 namespace wingbeat::kernels {
 
-/// The 9 D3Q27 directions with c_z = sign (+1 or -1), in direction order.
+/// A set of D3Q27 directions in direction order: the 9 with c_z = sign (+1 or -1), or all 27.
 struct ZCrossing {
-  int dir[9] = {};
+  int dir[27] = {};
+  int count = 0;
   static ZCrossing of(int sign) {
     ZCrossing z;
-    int k = 0;
     for (int n = 0; n < 27; ++n)
-      if (D3Q27::cz(n) == sign) z.dir[k++] = n;
+      if (D3Q27::cz(n) == sign) z.dir[z.count++] = n;
+    return z;
+  }
+  static ZCrossing allDirections() {
+    ZCrossing z;
+    for (int n = 0; n < 27; ++n) z.dir[z.count++] = n;
     return z;
   }
 };
 
 inline constexpr int kHaloDirections = 9;
 
-/// Values in the buffer of one face of a box.
-KOKKOS_INLINE_FUNCTION std::int64_t haloLength(const Box& b) {
-  return std::int64_t(kHaloDirections) * b.nx * b.ny;
+/// Values in the buffer of one face of a box, `directions` populations per face cell.
+KOKKOS_INLINE_FUNCTION std::int64_t haloLength(const Box& b, int directions = kHaloDirections) {
+  return std::int64_t(directions) * b.nx * b.ny;
 }
 
-/// Two planes of a slab and their crossing directions: entries [0, L) of a face buffer belong
-/// to plane zLow with directions `low`, entries [L, 2L) to plane zHigh with `high`
-/// (L = haloLength of the box).
+/// Two planes of a slab and their directions: entries [0, L) of a face buffer belong to plane
+/// zLow with directions `low`, entries [L, 2L) to plane zHigh with `high` (L = haloLength of
+/// the box for low.count directions; both sets have the same count). A plane < 0 is skipped.
 struct HaloFaces {
   int zLow = 0, zHigh = 0;
   ZCrossing low, high;
@@ -51,11 +59,13 @@ struct HaloCopyPlanes {
   HaloFaces faces;
   std::int64_t plane = 0;  ///< cells per plane
   KOKKOS_INLINE_FUNCTION void operator()(std::int64_t i) const {
-    const std::int64_t half = kHaloDirections * plane;
+    const std::int64_t half = std::int64_t(faces.low.count) * plane;
     const bool high = i >= half;
+    const int z = high ? faces.zHigh : faces.zLow;
+    if (z < 0) return;
     const std::int64_t j = high ? i - half : i;
     const int k = int(j / plane);
-    const std::int64_t cell = plane * (high ? faces.zHigh : faces.zLow) + j % plane;
+    const std::int64_t cell = plane * z + j % plane;
     const int n = high ? faces.high.dir[k] : faces.low.dir[k];
     if constexpr (Pack) buffer(i) = f(cell, n);
     else f(cell, n) = buffer(i);
@@ -63,7 +73,22 @@ struct HaloCopyPlanes {
 };
 
 /// Values in the buffer of both faces of a box.
-KOKKOS_INLINE_FUNCTION std::int64_t haloFacesLength(const Box& b) { return 2 * haloLength(b); }
+KOKKOS_INLINE_FUNCTION std::int64_t haloFacesLength(const Box& b, int directions = kHaloDirections) {
+  return 2 * haloLength(b, directions);
+}
+
+/// Copies between the planes of `faces` and `buffer` (2 x count x nx ny values), one kernel.
+/// Does not fence.
+template <bool Pack, class T, class ExecSpace>
+void copyHaloFaces(const ExecSpace& space, const PdfField<T, typename ExecSpace::memory_space>& pdf,
+                   const HaloFaces& faces, const Kokkos::View<T*, typename ExecSpace::memory_space>& buffer) {
+  HaloCopyPlanes<T, typename ExecSpace::memory_space, Pack> k{pdf.f, buffer, faces,
+                                                              std::int64_t(pdf.box.nx) * pdf.box.ny};
+  Kokkos::parallel_for(Pack ? "wingbeat::HaloPack" : "wingbeat::HaloUnpack",
+                       Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<std::int64_t>>(
+                           space, 0, haloFacesLength(pdf.box, faces.low.count)),
+                       k);
+}
 
 /// Packs the c_z = -1 populations of plane zLow and the c_z = +1 ones of plane zHigh of `pdf`
 /// into `buffer` (haloFacesLength values: the lower face's, then the upper face's), one kernel.
@@ -71,11 +96,7 @@ KOKKOS_INLINE_FUNCTION std::int64_t haloFacesLength(const Box& b) { return 2 * h
 template <class T, class ExecSpace>
 void packHaloFaces(const ExecSpace& space, const PdfField<T, typename ExecSpace::memory_space>& pdf, int zLow,
                    int zHigh, const Kokkos::View<T*, typename ExecSpace::memory_space>& buffer) {
-  const HaloFaces faces{zLow, zHigh, ZCrossing::of(-1), ZCrossing::of(+1)};
-  HaloCopyPlanes<T, typename ExecSpace::memory_space, true> k{pdf.f, buffer, faces,
-                                                              std::int64_t(pdf.box.nx) * pdf.box.ny};
-  Kokkos::parallel_for("wingbeat::HaloPack",
-                       Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<std::int64_t>>(space, 0, haloFacesLength(pdf.box)), k);
+  copyHaloFaces<true>(space, pdf, HaloFaces{zLow, zHigh, ZCrossing::of(-1), ZCrossing::of(+1)}, buffer);
 }
 
 /// Writes a received buffer into the ghost planes: its first half (the lower neighbour's c_z = +1
@@ -84,11 +105,16 @@ void packHaloFaces(const ExecSpace& space, const PdfField<T, typename ExecSpace:
 template <class T, class ExecSpace>
 void unpackHaloFaces(const ExecSpace& space, PdfField<T, typename ExecSpace::memory_space>& pdf, int zLow, int zHigh,
                      const Kokkos::View<T*, typename ExecSpace::memory_space>& buffer) {
-  const HaloFaces faces{zLow, zHigh, ZCrossing::of(+1), ZCrossing::of(-1)};
-  HaloCopyPlanes<T, typename ExecSpace::memory_space, false> k{pdf.f, buffer, faces,
-                                                               std::int64_t(pdf.box.nx) * pdf.box.ny};
-  Kokkos::parallel_for("wingbeat::HaloUnpack",
-                       Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<std::int64_t>>(space, 0, haloFacesLength(pdf.box)), k);
+  copyHaloFaces<false>(space, pdf, HaloFaces{zLow, zHigh, ZCrossing::of(+1), ZCrossing::of(-1)}, buffer);
+}
+
+/// Whole cells: all 27 populations of planes zLow and zHigh into `buffer`
+/// (haloFacesLength(box, 27) values), or (Pack false) from it. Does not fence.
+template <bool Pack, class T, class ExecSpace>
+void copyWholePlanes(const ExecSpace& space, const PdfField<T, typename ExecSpace::memory_space>& pdf, int zLow,
+                     int zHigh, const Kokkos::View<T*, typename ExecSpace::memory_space>& buffer) {
+  const auto all = ZCrossing::allDirections();
+  copyHaloFaces<Pack>(space, pdf, HaloFaces{zLow, zHigh, all, all}, buffer);
 }
 
 }  // namespace wingbeat::kernels

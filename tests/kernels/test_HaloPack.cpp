@@ -1,7 +1,9 @@
 // Tests: kernels/parallel/HaloPack.hpp — the crossing set of a z face is the 9 directions with
 // c_z = sign; pack copies exactly the leaving populations of the two own boundary planes, per
 // face direction-major; after the halves are swapped (what a periodic exchange with oneself
-// does), unpack writes them into the two ghost planes and leaves every other population alone.
+// does), unpack writes them into the two ghost planes and leaves every other population alone;
+// whole-plane copies move all 27 populations, and a skipped face (plane < 0) leaves its half
+// of the buffer and its plane untouched.
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 #include <set>
@@ -62,4 +64,33 @@ TEST(HaloPack, PackThenUnpackMovesOnlyTheCrossingPopulations) {
       ASSERT_EQ(hb(k * plane + c), at(s, c + plane * 1, down.dir[k]));
       ASSERT_EQ(hb(face + k * plane + c), at(s, c + plane * 2, up.dir[k]));
     }
+}
+
+TEST(HaloPack, WholePlanesMoveEveryPopulationAndSkipAMissingFace) {
+  using Exec = Kokkos::DefaultExecutionSpace;
+  using Mem = Exec::memory_space;
+  const Box b{4, 3, 5};
+  const int plane = b.nx * b.ny;
+  PdfField<double, Mem> src("src", b), dst("dst", b);
+  auto h = Kokkos::create_mirror_view(src.storage);
+  for (std::size_t i = 0; i < h.extent(0); ++i) h(i) = 1.0 + double(i);
+  Kokkos::deep_copy(src.storage, h);
+  Kokkos::deep_copy(dst.storage, -1.0);
+  const std::int64_t face = haloLength(b, 27);
+  Kokkos::View<double*, Mem> buf("buf", haloFacesLength(b, 27));
+  Kokkos::deep_copy(buf, -2.0);
+  copyWholePlanes<true, double>(Exec{}, src, -1, 3, buf);  // no lower neighbour: lower half stays
+  Kokkos::fence();
+  copyWholePlanes<false, double>(Exec{}, dst, -1, 4, buf);  // upper half into plane 4
+  Kokkos::fence();
+  auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, src.storage);
+  auto d = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, dst.storage);
+  auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, buf);
+  auto at = [&](const auto& v, int cell, int n) { return v(PdfField<double, Mem>::guard + n * src.stride + cell); };
+  for (std::int64_t i = 0; i < face; ++i) ASSERT_EQ(hb(i), -2.0) << i;
+  int bad = 0;
+  for (int z = 0; z < b.nz; ++z)
+    for (int c = 0; c < plane; ++c)
+      for (int n = 0; n < 27; ++n) bad += at(d, c + plane * z, n) != (z == 4 ? at(s, c + plane * 3, n) : -1.0);
+  EXPECT_EQ(bad, 0);
 }
