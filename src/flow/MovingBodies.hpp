@@ -18,13 +18,22 @@
 // Loads are returned in SI: force [N] and moment about the body's reference point x_O [N m]
 // in the lattice (inertial) frame, plus the part normal to the body's plane (plates).
 // Everything but the tiny load reduction and the link-overflow flag stays on the device.
+// Decomposed blocks (src/parallel/mpi/SlabBodyFlow.hpp): setOwnedPlanes() limits the refill and
+// the links to the planes this process owns (its ghost planes get masks and plate sides only),
+// setAfterRefill() lets it refresh its ghost planes between the refill and the bounce-back values
+// (those read refilled neighbour cells), and setLoadReduction() sums the per-process link and
+// refill sums over processes before the swept-load spreading, so every process holds the whole
+// body's loads.
 // Memory: 2 B per block cell (masks) + 1 B per cell with plates + 16 B + sizeof(T) per link.
 // Test: tests/validation/test_MovingBodies.cpp (through UniformBodyFlow)
 #pragma once
 #include <Eigen/Dense>
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <array>
+#include <climits>
 #include <functional>
+#include <utility>
 #include <string>
 #include <vector>
 #include "geometry/FindLinks.hpp"
@@ -110,6 +119,20 @@ class MovingBodies {
   const Kokkos::View<std::uint8_t*, Mem>& solidMask() const { return mask_; }
   std::size_t bodyCount() const { return bodies_.size(); }
 
+  /// Refill and links only in the block's planes zLo <= z < zHi (z = the block's third axis);
+  /// the other planes are another process's (their masks and plate sides are still kept).
+  void setOwnedPlanes(int zLo, int zHi) {
+    ownZ_[0] = zLo;
+    ownZ_[1] = zHi;
+  }
+  /// Called in every prepare() on the per-body sums (kLoadValuesPerBody doubles per body,
+  /// lattice units); it must replace them by their sum over the processes of the block.
+  void setLoadReduction(std::function<void(double*, int)> sum) { reduce_ = std::move(sum); }
+  /// Called in every prepare() on the state between the refill and the bounce-back values
+  /// (a decomposed block brings its ghost planes up to date there).
+  void setAfterRefill(std::function<void(field_type&)> hook) { afterRefill_ = std::move(hook); }
+  static constexpr int kLoadValuesPerBody = 16;
+
   /// Bodies at their pose of t_s: masks, links, bounce-back values and the loads at t_s, from
   /// `state` (the post-collision state the next pull step reads). Call scatter() next.
   void prepare(field_type& state, double t) {
@@ -117,12 +140,14 @@ class MovingBodies {
     kernels::BodyLoadFrame lf;
     double extra[kernels::kMaxBodies][6] = {};
     moveBodies(state, t, lf, extra);
+    if (afterRefill_) afterRefill_(state);
     findAllLinks();
     kernels::BodyLoads bl[kernels::kMaxBodies];
     {
       kernels::PhaseScope timed(kernels::Phase::BounceBack);  // bounce values and the fused load reduction
       kernels::bounceValues<T>(space_, state, links_, fb_, lf, bl);
     }
+    reduceLoads(bl, extra);
     spreadSwept(extra);
     publishLoads(bl, extra);
   }
@@ -193,17 +218,74 @@ class MovingBodies {
     copyBand(bd);
     geometry::updateSolidMask(space_, device_[b], previous_[b].pod(), m.pod(), frame_, bd, mask_);
     previous_[b] = m;
+    const geometry::Band own = owned(bd);
     kernels::coverUncover<T>(space_, state, Kokkos::View<const std::uint8_t*, Mem>(oldMask_), mask_,
-                             std::uint8_t(geometry::kSolid), std::uint8_t(geometry::kUncovered), rv, bd.lo, bd.hi, extra);
+                             std::uint8_t(geometry::kSolid), std::uint8_t(geometry::kUncovered), rv, own.lo, own.hi, extra);
+    clearOutsideOwned(bd);
   }
   /// Plate b: nodes swept across it are rebuilt on their new side.
   void refillPlate(field_type& state, std::size_t b, const kernels::RigidVelocity& rv, double* extra) {
     const auto& bd = bands_[b];
     const auto xf = geometry::LatticeTransform::make(motions_[b].pod(), frame_);
     geometry::updatePlateSide(space_, device_[b], xf, frame_, bd, plateSide_, mask_);
+    const geometry::Band own = owned(bd);
     kernels::coverUncover<T>(space_, state, Kokkos::View<const std::uint8_t*, Mem>(oldMask_), mask_,
-                             std::uint8_t(geometry::kSolid), std::uint8_t(geometry::kUncovered), rv, bd.lo, bd.hi, extra,
+                             std::uint8_t(geometry::kSolid), std::uint8_t(geometry::kUncovered), rv, own.lo, own.hi, extra,
                              geometry::PlateConnected<Mem>{device_[b], xf});
+    clearOutsideOwned(bd);
+  }
+  /// A band limited to the owned planes.
+  geometry::Band owned(const geometry::Band& b) const {
+    geometry::Band o = b;
+    o.lo[2] = std::max(b.lo[2], ownZ_[0]);
+    o.hi[2] = std::max(o.lo[2], std::min(b.hi[2], ownZ_[1]));
+    return o;
+  }
+  /// Clears the uncovered flags that the refill left in the band's planes owned by other
+  /// processes (their owners refill those cells).
+  void clearOutsideOwned(const geometry::Band& b) {
+    const std::pair<int, int> outside[2] = {{b.lo[2], std::min(b.hi[2], ownZ_[0])}, {std::max(b.lo[2], ownZ_[1]), b.hi[2]}};
+    for (const auto& [z0, z1] : outside) {
+      if (z1 <= z0 || b.hi[0] <= b.lo[0] || b.hi[1] <= b.lo[1]) continue;
+      auto m = mask_;
+      const kernels::Box box = frame_.box;
+      Kokkos::parallel_for("wingbeat::ClearForeignUncovered",
+                           Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left>>(
+                               space_, {b.lo[0], b.lo[1], z0}, {b.hi[0], b.hi[1], z1}),
+                           KOKKOS_LAMBDA(int i, int j, int k) {
+                             const auto c = box.index(i, j, k);
+                             m(c) = std::uint8_t(m(c) & ~std::uint8_t(geometry::kUncovered));
+                           });
+    }
+  }
+  /// Sums the per-process loads over the processes of the block (setLoadReduction).
+  void reduceLoads(kernels::BodyLoads* bl, double (&extra)[kernels::kMaxBodies][6]) const {
+    if (!reduce_) return;
+    constexpr int K = kLoadValuesPerBody;
+    std::vector<double> v(bodies_.size() * K);
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      double* p = v.data() + b * K;
+      for (int d = 0; d < 3; ++d) {
+        p[d] = bl[b].force[d];
+        p[3 + d] = bl[b].moment[d];
+        p[7 + d] = bl[b].normalMoment[d];
+        p[10 + d] = extra[b][d];
+        p[13 + d] = extra[b][3 + d];
+      }
+      p[6] = bl[b].normalForce;
+    }
+    reduce_(v.data(), int(v.size()));
+    for (std::size_t b = 0; b < bodies_.size(); ++b) {
+      const double* p = v.data() + b * K;
+      for (int d = 0; d < 3; ++d) {
+        bl[b].force[d] = p[d];
+        bl[b].moment[d] = p[3 + d];
+        bl[b].normalMoment[d] = p[7 + d];
+        extra[b][d] = p[10 + d];
+        extra[b][3 + d] = p[13 + d];
+      }
+      bl[b].normalForce = p[6];
+    }
   }
   /// Links of every body at its current pose, the list regrown when it overflows.
   void findAllLinks() {
@@ -217,7 +299,7 @@ class MovingBodies {
         kernels::PhaseScope timed(kernels::Phase::Links);
         for (std::size_t b = 0; b < bodies_.size(); ++b) {
           opt.plateEdges = plateEdges_[b];
-          geometry::findLinks(space_, device_[b], motions_[b].pod(), frame_, int(b), bands_[b], links_, opt);
+          geometry::findLinks(space_, device_[b], motions_[b].pod(), frame_, int(b), owned(bands_[b]), links_, opt);
         }
       }
       int count = 0, overflow = 0;
@@ -303,6 +385,9 @@ class MovingBodies {
   int lastLinkCount_ = 0;
   std::vector<double> swept_;  ///< (body, slot, 6) ring of the last swept loads
   std::int64_t sweptStep_ = 0;
+  int ownZ_[2] = {0, INT_MAX};  ///< owned planes [lo, hi) of the block's z axis
+  std::function<void(double*, int)> reduce_;  ///< sum over processes (decomposed blocks)
+  std::function<void(field_type&)> afterRefill_;  ///< ghost update of decomposed blocks
 };
 
 }  // namespace wingbeat

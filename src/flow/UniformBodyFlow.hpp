@@ -45,6 +45,10 @@ class UniformBodyFlow {
     lat_.setSponge(kernels::makeSpongeProfile<T, Mem>(frame_.box, lat_.faces(), spec));
   }
   std::size_t spongeCellCount() const { return spongeCellCount_; }
+  /// A precomputed layer (a decomposed block's cut of the global one, src/parallel/mpi/).
+  void setSpongeProfile(const kernels::SpongeProfile<T, Mem>& profile) { lat_.setSponge(profile); }
+  /// The moving bodies (a decomposed block limits them to its own planes).
+  MovingBodies<T, ExecSpace>& bodies() { return coupling_; }
 
   /// Uniform initial state at velocity u (m/s, lattice frame) and rho0.
   void initialiseUniform(const Eigen::Vector3d& u_mps) {
