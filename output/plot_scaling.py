@@ -15,7 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 PHASES = ["bulk", "faces", "sponge", "restrict", "explode", "links", "bounce_back", "refill", "loads",
-          "pitch_ode", "output", "other"]
+          "pitch_ode", "output", "halo", "other"]
 
 
 def read(d):

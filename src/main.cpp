@@ -2,7 +2,12 @@
 // Exit codes: 0 success / passed; 1 a runtime failure (validation out of tolerance, diverged or
 // failed run); 2 bad input (any command-line error, a refused case file), before anything runs;
 // 128 + signal for a run stopped by SIGINT (130) or SIGTERM (143) after its partial outputs.
+// Under an MPI launcher (`mpirun -np N wingbeat run CASE`, src/parallel/Ranks.hpp) only `run`
+// works on several ranks; rank 0 prints. A refusal is found by every rank alike and ends them
+// all with 2; a runtime failure on several ranks aborts the job (MPI_Abort), since the other
+// ranks may be waiting in a collective.
 #include <CLI/CLI.hpp>
+#include <fmt/format.h>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -14,10 +19,28 @@
 #include "src/cli/RunCommand.hpp"
 #include "src/cli/StudyCommands.hpp"
 #include "src/cli/ValidateCommand.hpp"
+#include "src/parallel/Ranks.hpp"
 
 namespace cli = wingbeat::cli;
+namespace parallel = wingbeat::parallel;
+
+namespace {
+
+/// MPI (when launched by mpirun) for the lifetime of main.
+struct RankSession {
+  RankSession(int& argc, char**& argv) { parallel::initialiseRanks(argc, argv); }
+  ~RankSession() { parallel::finaliseRanks(); }
+};
+
+int refused(const std::exception& e) {
+  if (parallel::rootRank()) std::cerr << "error: " << e.what() << "\n";
+  return 2;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+  RankSession ranks(argc, argv);
   CLI::App app{"wingbeat: lattice-Boltzmann simulator of passively pitching flapping wings"};
   app.require_subcommand(1);
   int threads = -1;
@@ -47,6 +70,8 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (parallel::worldSize() > 1 && !*run)
+      throw std::invalid_argument("only `wingbeat run` runs on several MPI ranks; start this command without mpirun");
     if (*run) return cli::runCommand(ropt, threads);
     if (*val) return cli::validateCommand(vopt, threads);
     if (*plot) return cli::plotRun(popt.dir, popt.compareDir);
@@ -58,13 +83,13 @@ int main(int argc, char** argv) {
       return cli::benchCommand(bopt);
     }
   } catch (const wingbeat::CaseError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return refused(e);
   } catch (const std::invalid_argument& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return refused(e);
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    std::cerr << (parallel::worldSize() > 1 ? fmt::format("rank {}: ", parallel::worldRank()) : "") << "error: "
+              << e.what() << "\n";
+    parallel::abortRanks(1);
     return 1;  // a runtime failure, not the input
   }
   return 0;

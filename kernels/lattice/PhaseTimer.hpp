@@ -1,8 +1,9 @@
 // Implements: wall time per phase of a coupled LBM run (bulk stream-collide, box faces,
 // sponge, interface restriction and explosion, link finding, interpolated bounce-back,
-// refill, load reduction with its host round trip, pitch ODE, output). Time is charged
-// exclusively to the innermost open phase (a phase opened inside another pauses it), so the
-// phases add up to at most the timed wall time; the rest is reported as "other".
+// refill, load reduction with its host round trip, pitch ODE, output, halo exchange of runs on
+// several MPI ranks). Time is charged exclusively to the innermost open phase (a phase opened
+// inside another pauses it), so the phases add up to at most the timed wall time; the rest is
+// reported as "other".
 // Off by default: a PhaseScope then costs one branch. When on, every scope boundary reads
 // std::chrono::steady_clock and calls the fence given to start() (asynchronous device
 // back-ends need it to charge kernels to the phase that launched them; the host OpenMP
@@ -28,6 +29,7 @@ enum class Phase : int {
   Loads,
   PitchOde,
   Output,
+  Halo,
   Count
 };
 inline constexpr int kPhaseCount = int(Phase::Count);
@@ -35,7 +37,7 @@ inline constexpr int kPhaseCount = int(Phase::Count);
 /// Key of a phase in summary.json's "timing" and in the breakdown line.
 inline constexpr const char* phaseKey(Phase p) {
   constexpr const char* k[kPhaseCount] = {"bulk",   "faces",       "sponge", "restrict", "explode", "links",
-                                          "bounce_back", "refill", "loads",  "pitch_ode", "output"};
+                                          "bounce_back", "refill", "loads",  "pitch_ode", "output", "halo"};
   return k[int(p)];
 }
 

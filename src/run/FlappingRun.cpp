@@ -7,6 +7,8 @@
 //                  republishing of the outputs;
 //   buildSummary / publishOutputs   summary.json and timeseries.csv;
 //   printResults   the headline lines.
+// On several MPI ranks (src/run/RankedRun.hpp) the same pipeline runs on every rank with the
+// uniform grid split into z slabs; rank 0 writes the outputs.
 #include "src/run/FlappingRun.hpp"
 #include <Kokkos_Core.hpp>
 #include <unistd.h>
@@ -39,6 +41,13 @@
 #include "src/run/RunCheckpoint.hpp"
 #include "src/run/RunOutputs.hpp"
 #include "src/run/StopSignal.hpp"
+#include "src/run/RankedRun.hpp"
+#include "src/parallel/Ranks.hpp"
+#include "src/parallel/SlabSplit.hpp"
+#if defined(WINGBEAT_HAVE_MPI)
+#include <mpi.h>
+#include "src/parallel/mpi/SlabBodyFlow.hpp"
+#endif
 
 namespace wingbeat {
 namespace {
@@ -232,6 +241,8 @@ Plan planRun(const FlappingCase& c, const RunOptions& opt) {
                                   opt.outDir));
     p.dir = opt.restartDir;
   }
+  refuseOnSeveralRanks(c, p.uniform ? p.uniform->frame.box.nz : 0);
+  p.dir = rankDirectory(p.dir);
   return p;
 }
 
@@ -246,6 +257,8 @@ struct Flow {
   double cells = 0;  ///< cell updates per (finest) step
   std::function<void(CheckpointWriter&)> save;  ///< the flow's state (null: quasi-steady)
   std::function<void(CheckpointReader&)> load;
+  /// Several ranks: the stop signal all ranks act on (collective; null: one process).
+  std::function<int(int)> agreeOnStop;
 };
 
 template <class Backend>
@@ -264,6 +277,8 @@ CheckpointIdentity checkpointIdentity(const FlappingCase& c, const Plan& p) {
   if (p.nested)
     for (const auto& l : p.nested->spec.levels) id.grid.push_back({l.n[0], l.n[1], l.n[2]});
   if (!id.grid.empty()) id.precision = caseName(c.precision);
+  if (parallel::worldSize() > 1)  // each rank continues from its own slab's checkpoint
+    id.build += fmt::format(", rank {} of {}", parallel::worldRank(), parallel::worldSize());
   return id;
 }
 
@@ -302,8 +317,49 @@ void printUniformGrid(const Plan& p, const nlohmann::json& j) {
 /// The plate's edge smearing and swept-load spreading the case asks for.
 PlateTreatment plateTreatment(const FlappingCase& c) { return {c.plateEdgeBlend_cells, c.sweptSpreadSteps}; }
 
+#if defined(WINGBEAT_HAVE_MPI)
+/// The rank's divergence scan, combined over the ranks: the hit of the lowest rank that has one
+/// (its cell index in global planes), on every rank. Collective.
+std::optional<DivergenceHit> agreedHit(std::optional<DivergenceHit> hit, int zOffset) {
+  struct {
+    double found;
+    int rank;
+  } in{hit ? 1.0 : 0.0, parallel::worldRank()}, out{};  // MAXLOC: ties go to the lowest rank
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, MPI_COMM_WORLD);
+  if (out.found == 0) return std::nullopt;
+  DivergenceHit h = hit ? *hit : DivergenceHit{};
+  h.cell[2] += zOffset;
+  MPI_Bcast(&h, int(sizeof h), MPI_BYTE, out.rank, MPI_COMM_WORLD);
+  return h;
+}
+
+/// The uniform grid split into z slabs over the ranks (src/parallel/mpi/SlabBodyFlow.hpp).
+template <class TT>
+void setupSlabs(const FlappingCase& c, Plan& p, Flow& f) {
+  using FlowT = parallel::SlabBodyFlow<TT>;
+  const auto& g = *p.uniform;
+  auto b = std::make_shared<LbmWingBackend<TT, FlowT>>(p.planform, g.rotationPoint_m, [&](BodySpec wing) {
+    return std::make_unique<FlowT>(MPI_COMM_WORLD, g.frame, g.faces, c.collision, g.units.tau(), c.density_kgm3,
+                                   std::vector<BodySpec>{std::move(wing)}, plateTreatment(c));
+  });
+  b->flow().setSponge(g.sponge);
+  f.advance = [b] { b->advance(); };
+  bindCheckpoint(f, b);
+  f.divergence = [b, o = g.rotationPoint_m, tau = g.units.tau(), lim = c.maxLatticeSpeed] {
+    auto& flow = b->flow();
+    flow.refreshGhosts();  // the ghosts hold a wrapped update until the next exchange
+    return agreedHit(scanUniformLattice<TT>(flow.lattice(), flow.frame(), o, tau, lim), flow.placement().offset());
+  };
+  f.agreeOnStop = agreedStopSignal;
+  f.backend = b;
+}
+#endif
+
 template <class TT>
 void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWriter* vtk) {
+#if defined(WINGBEAT_HAVE_MPI)
+  if (parallel::worldSize() > 1) return setupSlabs<TT>(c, p, f);
+#endif
   const auto& g = *p.uniform;
   auto b = std::make_shared<LbmWingBackend<TT>>(p.planform, g.frame, g.faces, c.collision, g.units.tau(),
                                                 c.density_kgm3, g.rotationPoint_m, plateTreatment(c));
@@ -323,6 +379,17 @@ void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotW
   f.backend = b;
 }
 
+/// Several ranks: the z slabs of the uniform grid, in the grid's JSON and on the terminal.
+void addSlabs(const Plan& p, nlohmann::json& grid, bool quiet) {
+  if (parallel::worldSize() == 1) return;
+  const auto& b = p.uniform->frame.box;
+  const auto slabs =
+      parallel::costBalancedSlabs(parallel::uniformPlaneCost(b.nz, b.nx, b.ny), parallel::worldSize());
+  grid["ranks"] = parallel::worldSize();
+  for (const auto& s : slabs) grid["slab_planes"].push_back(s.planes);
+  if (!quiet) fmt::print("{} ranks, z slabs:\n{}", parallel::worldSize(), parallel::describeSlabs(slabs));
+}
+
 Flow buildUniformFlow(const FlappingCase& c, Plan& p, output::FlowSnapshotWriter* vtk, bool quiet) {
   Flow f;
   if (c.precision == Precision::Double) setupUniform<double>(c, p, f, vtk);
@@ -330,6 +397,7 @@ Flow buildUniformFlow(const FlappingCase& c, Plan& p, output::FlowSnapshotWriter
   f.cells = p.cellUpdatesPerStep;
   f.grid = uniformGridJson(c, p);
   if (!quiet) printUniformGrid(p, f.grid);
+  addSlabs(p, f.grid, quiet);
   return f;
 }
 
@@ -436,6 +504,11 @@ Flow buildFlow(const FlappingCase& c, Plan& p, output::FlowSnapshotWriter* vtk, 
 std::unique_ptr<output::FlowSnapshotWriter> makeSnapshotWriter(const FlappingCase& c, const Plan& p,
                                                                output::SnapshotSchedule& schedule) {
   if (!(c.vtkEveryPeriods > 0 || !c.vtkPhases.empty()) || c.backend != Backend::Lbm) return nullptr;
+  if (parallel::worldSize() > 1) {
+    if (parallel::rootRank())
+      fmt::print("note: output.vtk_* asks for flow fields; a run on several ranks does not write them yet (no vtk/)\n");
+    return nullptr;
+  }
   output::SnapshotOptions so;
   so.sampling.stride = c.vtkStride;
   schedule.period_s = p.T;
@@ -574,7 +647,9 @@ Outcome march(const FlappingCase& c, const Plan& p, const Flow& f, coupling::Fsi
         o.failure = describeDivergence(*hit, n, n * p.s.dt_s, p.T, c);
       }
     }
-    if (const int sig = stopRequested(); sig && o.status == "finished") {
+    int sig = stopRequested();
+    if (f.agreeOnStop) sig = n % scanEvery == 0 ? f.agreeOnStop(sig) : 0;  // all ranks stop at one step
+    if (sig && o.status == "finished") {
       o.status = "interrupted", o.signal = sig;
       o.failure = fmt::format("stopped by signal {} after step {} of {} (t = {:.4g} ms, period {:.2f})", sig, n,
                               driver.totalSteps(), n * p.s.dt_s * 1e3, n * p.s.dt_s / p.T);
@@ -658,6 +733,30 @@ nlohmann::json finalSummary(const FlappingCase& c, const Plan& p, const Flow& f,
   }
 }
 
+/// Several ranks: every rank must continue from the same step (each loads its own checkpoint).
+void refuseUnevenRestart(long step) {
+  double lo = 0, hi = 0;
+  parallel::minMaxOverRanks(double(step), lo, hi);
+  if (lo != hi)
+    throw CaseError(fmt::format("the ranks' newest checkpoints are at different steps ({:.0f} ... {:.0f}); restart "
+                                "from a folder whose ranks/ checkpoints were written together",
+                                lo, hi));
+}
+
+/// Several ranks: summary.json records the rank count and whether every rank ended with the
+/// same pitch angle (the ranks integrate the pitch ODE each from the same reduced loads).
+void addRankAgreement(nlohmann::json& j, double theta_rad, bool quiet) {
+  if (parallel::worldSize() == 1) return;
+  double lo = 0, hi = 0;
+  parallel::minMaxOverRanks(theta_rad, lo, hi);
+  j["ranks"] = parallel::worldSize();
+  j["ranks_theta_spread_rad"] = hi - lo;
+  if (hi != lo && parallel::rootRank())
+    fmt::print(stderr, "warning: the ranks ended with pitch angles {:.17g} ... {:.17g} rad\n", lo, hi);
+  else if (!quiet)
+    fmt::print("{} ranks ended with the same pitch angle\n", parallel::worldSize());
+}
+
 }  // namespace
 
 void checkFlappingCase(const FlappingCase& c, int threads) {
@@ -666,15 +765,23 @@ void checkFlappingCase(const FlappingCase& c, int threads) {
   (void)planRun(c, opt);
 }
 
-RunResult runFlappingCase(const FlappingCase& c, const RunOptions& opt) {
+RunResult runFlappingCase(const FlappingCase& c, const RunOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
-  for (const auto& w : caseWarnings(c)) fmt::print(stderr, "warning: {}: {}\n", c.sourcePath, w);
+  const bool root = parallel::rootRank();  // with several ranks, rank 0 writes and prints
+  RunOptions opt = options;
+  opt.quiet = opt.quiet || !root;
+  if (root)
+    for (const auto& w : caseWarnings(c)) fmt::print(stderr, "warning: {}: {}\n", c.sourcePath, w);
   Plan p = planRun(c, opt);  // every refusal happens here, before OUT is touched
   const CheckpointIdentity ckId = checkpointIdentity(c, p);
   std::optional<FoundCheckpoint> resume;
-  if (!opt.restartDir.empty()) resume = findRestartCheckpoint(p.dir, ckId);  // reads only
-  RunDirectory dir(p.dir, opt.overwrite, resume.has_value());
-  output::writeFileAtomically((dir / "case.toml").string(), c.resolvedToml());
+  std::optional<RunDirectory> dirLock;
+  openOnRootFirst([&] {
+    if (!opt.restartDir.empty()) resume = findRestartCheckpoint(p.dir, ckId);  // reads only
+    dirLock.emplace(p.dir, opt.overwrite, resume.has_value());
+  });
+  const RunDirectory& dir = *dirLock;
+  if (root) output::writeFileAtomically((dir / "case.toml").string(), c.resolvedToml());
   output::SnapshotSchedule schedule;
   auto vtk = makeSnapshotWriter(c, p, schedule);
   const Flow f = buildFlow(c, p, vtk.get(), opt.quiet);
@@ -693,26 +800,29 @@ RunResult runFlappingCase(const FlappingCase& c, const RunOptions& opt) {
   RunCheckpoints checkpoints(dir.path(), ckId, RunState{&driver, f.save, f.load, &snapshotDue, vtk.get()},
                              checkpointSchedule(c, p), opt.quiet);
   if (resume) checkpoints.load(*resume, p.T);  // then the same loop as from step 0
+  refuseUnevenRestart(driver.stepsTaken());
   StopSignalScope signals;
   auto publish = [&](Outcome o) {
-    publishOutputs(dir.path(), driver.series(), finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get()));
+    if (root)
+      publishOutputs(dir.path(), driver.series(), finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get()));
   };
   Outcome o = march(c, p, f, driver, opt, publish, checkpoints);
   const long n = driver.stepsTaken();
   if (o.status == "interrupted") o.checkpoint = checkpoints.writeOnStop(n, double(n) * p.s.dt_s);
-  const nlohmann::json j = finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get());
-  publishOutputs(dir.path(), driver.series(), j);
+  nlohmann::json j = finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get());
+  addRankAgreement(j, driver.pitch().theta_rad(), opt.quiet);
+  if (root) publishOutputs(dir.path(), driver.series(), j);
 
   RunResult res{o.status, 0, 0, 0, wallSince(t0), o.mlups, dir.path().string(), o.signal};
   if (o.status == "stopped") return res;  // a step budget (bench): no averages, nothing to report
   if (o.status != "finished") {
-    printEarlyEnd(c, o, res.outDir);
+    if (root) printEarlyEnd(c, o, res.outDir);
     return res;
   }
   res.meanLift_uN = j["mean_lift_uN"].get<double>();
   res.thetaMax_deg = j["theta_max_deg"].get<double>();
   res.meanPower_mW = j["mean_power_mW"].get<double>();
-  if (c.plots) makePlots(res.outDir, opt.quiet);
+  if (c.plots && root) makePlots(res.outDir, opt.quiet);
   if (!opt.quiet) printResults(c, f, j, res, vtk != nullptr);
   return res;
 }

@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const char* const kOutputs[] = {"summary.json", "timeseries.csv", "vtk", "plots", "checkpoint.bin",
-                                "checkpoint.prev.bin", nullptr};
+                                "checkpoint.prev.bin", "ranks", nullptr};
 
 bool processAlive(long pid) { return pid > 0 && (::kill(pid_t(pid), 0) == 0 || errno == EPERM); }
 

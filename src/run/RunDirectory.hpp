@@ -3,7 +3,7 @@
 //   - a lock file OUT/.wingbeat.lock holding the PID of the running process; a second run into
 //     the same folder is refused while that process lives (a stale lock of a dead process is
 //     taken over);
-//   - a folder that holds another run's outputs (summary.json, timeseries.csv, vtk/, plots/) is
+//   - a folder that holds another run's outputs (summary.json, timeseries.csv, vtk/, plots/, ranks/) is
 //     refused unless overwrite is set, which removes them first (so no old snapshot survives
 //     under a final name);
 //   - hidden temporaries of interrupted writers (".<name>.tmp-<pid>-<n>", output/AtomicFile.hpp)

@@ -32,3 +32,27 @@ wingbeat_mpi_test(mpi.TaylorGreenThreeRanksUnevenBitIdentical 3 ${_tg} --nz 8)
 wingbeat_mpi_test(mpi.TaylorGreenThinSlabsBitIdentical 3 ${_tg} --nz 4 --precision double --collision bgk)
 wingbeat_mpi_test(mpi.TooManyRanksRefused 3 taylor-green --nx 8 --ny 8 --nz 2)
 set_tests_properties(mpi.TooManyRanksRefused PROPERTIES PASS_REGULAR_EXPRESSION "error: 3 ranks for a block of 2 planes.*at most 2 ranks")
+
+# `mpirun -np N wingbeat run` (src/parallel/mpi/SlabBodyFlow.hpp, src/run/RankedRun.hpp): the
+# tiny passive case of tiny_flapping.toml on 2 ranks (the slab cut through the wing) and on 3
+# (an uneven split of the box's planes), against one process; the 2-rank run is also continued
+# from its per-rank checkpoints (compare_ranks.py states the criteria). A nested case on two
+# ranks is refused with exit 2 before anything is written.
+function(wingbeat_mpi_run_test name np)
+  add_test(NAME ${name}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.py $<TARGET_FILE:wingbeat>
+                   ${MPIEXEC_EXECUTABLE} "${_wb_mpi_flags_text}" ${np}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tiny_flapping.toml ${CMAKE_CURRENT_BINARY_DIR}/${name} ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS mpi TIMEOUT 300
+                       ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
+endfunction()
+string(REPLACE ";" " " _wb_mpi_flags_text "${_wb_mpi_flags}")
+wingbeat_mpi_run_test(mpi.FlappingTwoRanksMatchOneProcessAndRestart 2 --restart)
+wingbeat_mpi_run_test(mpi.FlappingThreeRanksUnevenMatchOneProcess 3)
+
+add_test(NAME mpi.NestedRunOnTwoRanksRefused
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${_wb_mpi_flags} $<TARGET_FILE:wingbeat> --threads 1
+                 run ${CMAKE_CURRENT_SOURCE_DIR}/tiny_nested.toml --out ${CMAKE_CURRENT_BINARY_DIR}/nested_refused)
+set_tests_properties(mpi.NestedRunOnTwoRanksRefused PROPERTIES LABELS mpi TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "2 ranks: nested grids \\(lbm.levels > 1\\) are not decomposed"
+                     ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")

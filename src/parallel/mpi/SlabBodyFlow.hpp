@@ -1,0 +1,194 @@
+// Implements: the uniform-grid flow with moving bodies (src/flow/UniformBodyFlow.hpp) decomposed
+// into z slabs over the ranks of an MPI communicator (src/parallel/SlabSplit.hpp), each rank one
+// Kokkos process advancing its own planes. A rank stores its planes plus a ghost plane on each
+// side that has a neighbour rank (none on a real box face). One finest step:
+//   1. prepare(): the ghost planes receive the neighbours' boundary planes, all 27 populations
+//      (the refill and the interpolated bounce-back read whole neighbour cells); the bodies
+//      move: masks and plate sides on every local plane, refill and links on the owned planes
+//      only (MovingBodies::setOwnedPlanes); the link and refill sums go through one
+//      MPI_Allreduce, so every rank holds the whole body's loads and integrates the same pitch
+//      ODE from them (the reduction gives every rank the same bits; src/run/FlappingRun.cpp
+//      checks theta across ranks at the end). Between the refill and the bounce-back values
+//      the ghosts receive the refilled planes (MovingBodies::setAfterRefill): the bounce-back
+//      of a link next to the cut reads cells that the neighbour has just refilled;
+//   2. advance(): bounce-back values into the source copy, the pull stream-collide of the local
+//      block (the ghost planes are updated too, from a wrap, and overwritten by the next
+//      exchange before anything reads them), swap.
+// The box faces and the absorbing layer are the single-process ones: a ghost side of the local
+// block is a periodic face there, and the layer's per-axis profile is the global one cut to
+// the local planes. One rank: no ghosts, the same operations as UniformBodyFlow, so the same
+// bits. With several ranks the load sums are added in another order: loads and theta agree
+// with one rank to round-off. Halo volume per rank and step: 2 exchanges x 2 faces x 27 nx ny
+// values. Units: SI at the interface, lattice inside. Test: tests/parallel (ctest label mpi).
+#pragma once
+#include <mpi.h>
+#include <Kokkos_Core.hpp>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+#include "kernels/lattice/PhaseTimer.hpp"
+#include "kernels/parallel/HaloPack.hpp"
+#include "src/flow/UniformBodyFlow.hpp"
+#include "src/parallel/SlabSplit.hpp"
+#include "src/parallel/mpi/HaloExchange.hpp"
+
+namespace wingbeat::parallel {
+
+/// Where one rank's slab sits in the global block: its planes, its ghosts and neighbours.
+struct SlabPlacement {
+  Slab slab;
+  int ghostBelow = 0, ghostAbove = 0;  ///< 1 where a neighbour rank holds the next plane
+  int lower = MPI_PROC_NULL, upper = MPI_PROC_NULL;
+  int ranks = 1, rank = 0;
+  /// Local plane of global plane 0 is -offset: local z = global z - offset.
+  int offset() const { return slab.first - ghostBelow; }
+  int localPlanes() const { return slab.planes + ghostBelow + ghostAbove; }
+
+  /// Throws std::invalid_argument (from costBalancedSlabs) when the ranks outnumber the planes.
+  static SlabPlacement of(MPI_Comm comm, const kernels::Box& global, bool periodicZ) {
+    SlabPlacement s;
+    MPI_Comm_size(comm, &s.ranks);
+    MPI_Comm_rank(comm, &s.rank);
+    s.slab = costBalancedSlabs(uniformPlaneCost(global.nz, global.nx, global.ny), s.ranks).at(std::size_t(s.rank));
+    if (s.ranks == 1) return s;
+    const bool below = s.rank > 0 || periodicZ, above = s.rank < s.ranks - 1 || periodicZ;
+    s.ghostBelow = below ? 1 : 0;
+    s.ghostAbove = above ? 1 : 0;
+    if (below) s.lower = (s.rank + s.ranks - 1) % s.ranks;
+    if (above) s.upper = (s.rank + 1) % s.ranks;
+    return s;
+  }
+};
+
+template <class T, class ExecSpace = Kokkos::DefaultExecutionSpace>
+class SlabBodyFlow {
+ public:
+  using Mem = typename ExecSpace::memory_space;
+  using Local = UniformBodyFlow<T, ExecSpace>;
+  using Lattice = typename Local::Lattice;
+  using Buffer = Kokkos::View<T*, Mem>;
+
+  SlabBodyFlow(MPI_Comm comm, const geometry::LatticeFrame& global, const kernels::FaceSet& faces,
+               kernels::CollisionKind collision, double tau, double rho0_kgm3, std::vector<BodySpec> bodies,
+               const PlateTreatment& plates = {})
+      : comm_(comm), global_(global), globalFaces_(faces),
+        place_(SlabPlacement::of(comm, global.box, faces.kind[4] == kernels::FaceKind::Periodic)),
+        local_(localFrame(global, place_), localFaces(faces, place_), collision, tau, rho0_kgm3, std::move(bodies),
+               plates),
+        exchange_(comm, place_.lower, place_.upper) {
+    auto& bodiesOfBlock = local_.bodies();
+    bodiesOfBlock.setOwnedPlanes(place_.ghostBelow, place_.ghostBelow + place_.slab.planes);
+    if (place_.ranks > 1) bodiesOfBlock.setAfterRefill([this](auto&) { exchangeGhosts(); });
+    if (place_.ranks > 1)
+      bodiesOfBlock.setLoadReduction([c = comm_](double* v, int n) {
+        if (MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, c) != MPI_SUCCESS)
+          throw std::runtime_error("MPI_Allreduce of the body loads failed");
+      });
+    const auto n = std::size_t(kernels::haloFacesLength(local_.frame().box, 27));
+    send_ = Buffer("wingbeat::slabSend", n);
+    recv_ = Buffer("wingbeat::slabRecv", n);
+    sendHost_ = Kokkos::create_mirror_view(send_);
+    recvHost_ = Kokkos::create_mirror_view(recv_);
+  }
+
+  const SlabPlacement& placement() const { return place_; }
+  Lattice& lattice() { return local_.lattice(); }
+  const geometry::LatticeFrame& frame() const { return local_.frame(); }
+  const geometry::LatticeFrame& globalFrame() const { return global_; }
+  double time_s() const { return local_.time_s(); }
+  std::int64_t steps() const { return local_.steps(); }
+  const std::vector<BodyLoadsSI>& loads() const { return local_.loads(); }
+  /// Bytes this rank sends per step (it receives as many).
+  std::int64_t haloBytesSentPerStep() const {
+    const std::int64_t face = kernels::haloLength(local_.frame().box, 27) * std::int64_t(sizeof(T));
+    return 2 * face * (place_.ghostBelow + place_.ghostAbove);
+  }
+  double exchangeSeconds() const { return exchange_s_; }
+
+  /// The global absorbing layer, cut to this rank's planes.
+  void setSponge(const kernels::SpongeSpec& spec) {
+    auto global = kernels::makeSpongeProfile<T, Mem>(global_.box, globalFaces_, spec);
+    auto z = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, global.axis[2]);
+    Kokkos::View<T*, Mem> local("wingbeat::spongeSigmaZ", place_.localPlanes());
+    auto h = Kokkos::create_mirror_view(local);
+    const int nz = global_.box.nz;
+    for (int q = 0; q < place_.localPlanes(); ++q) h(q) = z(((q + place_.offset()) % nz + nz) % nz);
+    Kokkos::deep_copy(local, h);
+    global.axis[2] = local;
+    local_.setSpongeProfile(global);
+  }
+
+  void initialiseUniform(const Eigen::Vector3d& u_mps) { local_.initialiseUniform(u_mps); }
+
+  /// Bodies at t_n, loads at t_n summed over the ranks (see the header). Call advance() next.
+  void prepare() {
+    exchangeGhosts();
+    local_.prepare();
+  }
+  void advance() { local_.advance(); }
+  /// The ghost planes again (collective): before a scan of the whole local block.
+  void refreshGhosts() { exchangeGhosts(); }
+  void step() {
+    prepare();
+    advance();
+  }
+
+  template <class Ar>
+  void checkpoint(Ar& ar) {
+    local_.checkpoint(ar);
+  }
+
+ private:
+  static geometry::LatticeFrame localFrame(const geometry::LatticeFrame& g, const SlabPlacement& s) {
+    geometry::LatticeFrame f = g;
+    f.box.nz = s.localPlanes();
+    f.origin_m[2] = g.origin_m[2] + g.dx_m * s.offset();
+    return f;
+  }
+  static kernels::FaceSet localFaces(const kernels::FaceSet& g, const SlabPlacement& s) {
+    if (s.ranks > 1)
+      for (const auto& p : g.profile)
+        if (!p.empty()) throw std::invalid_argument("a face velocity profile cannot be split over ranks yet");
+    kernels::FaceSet f = g;
+    for (int side = 0; side < 2; ++side)
+      if (side == 0 ? s.ghostBelow : s.ghostAbove) {
+        f.kind[4 + side] = kernels::FaceKind::Periodic;
+        for (double& v : f.velocity[4 + side]) v = 0;
+      }
+    return f;
+  }
+
+  /// Boundary planes to the neighbours, their boundary planes into the ghosts (all 27).
+  void exchangeGhosts() {
+    if (place_.ranks == 1) return;
+    kernels::PhaseScope timed(kernels::Phase::Halo);
+    const double t0 = MPI_Wtime();
+    ExecSpace space;
+    auto& a = local_.lattice().state();
+    const int top = place_.localPlanes() - 1;
+    kernels::copyWholePlanes<true, T>(space, a, place_.ghostBelow ? 1 : -1, place_.ghostAbove ? top - 1 : -1, send_);
+    space.fence();
+    Kokkos::deep_copy(sendHost_, send_);
+    const std::int64_t face = kernels::haloLength(local_.frame().box, 27);
+    exchange_.begin(sendHost_.data(), sendHost_.data() + face, recvHost_.data(), recvHost_.data() + face, int(face),
+                    mpiType<T>());
+    exchange_.finish();
+    Kokkos::deep_copy(recv_, recvHost_);
+    kernels::copyWholePlanes<false, T>(space, a, place_.ghostBelow ? 0 : -1, place_.ghostAbove ? top : -1, recv_);
+    space.fence();
+    exchange_s_ += MPI_Wtime() - t0;
+  }
+
+  MPI_Comm comm_;
+  geometry::LatticeFrame global_;
+  kernels::FaceSet globalFaces_;
+  SlabPlacement place_;
+  Local local_;
+  HaloExchange exchange_;
+  Buffer send_, recv_;
+  typename Buffer::HostMirror sendHost_, recvHost_;
+  double exchange_s_ = 0;
+};
+
+}  // namespace wingbeat::parallel

@@ -1,0 +1,33 @@
+// Implements: what a flapping run (src/run/FlappingRun.cpp) does differently when an MPI
+// launcher starts it on several ranks (src/parallel/Ranks.hpp). The uniform grid is split into
+// z slabs (src/parallel/mpi/SlabBodyFlow.hpp); every rank marches the same coupled steps.
+//  - Refused before anything is written: the quasi-steady backend, nested grids, wall-clock
+//    checkpoints (ranks would checkpoint at different steps), more ranks than z planes.
+//  - Rank 0 writes the run folder's outputs as one process would; rank r > 0 keeps only its
+//    checkpoints, in OUT/ranks/<r>/ (written at the same steps on every rank).
+//  - Decisions that end the loop are taken together: a stop signal and the divergence scan
+//    are combined over the ranks at the scan steps; a refusal on one rank stops all.
+// Test: tests/parallel (ctest label mpi).
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <string>
+#include "src/case/FlappingCase.hpp"
+
+namespace wingbeat {
+
+/// Throws CaseError for what a run on several ranks cannot do (nothing with one rank).
+/// zPlanes: planes of the uniform grid along z (0: no uniform grid).
+void refuseOnSeveralRanks(const FlappingCase& c, int zPlanes);
+
+/// The folder of this rank's files: `dir` itself on rank 0, dir/ranks/<rank> otherwise.
+std::filesystem::path rankDirectory(const std::filesystem::path& dir);
+
+/// Runs `open` on rank 0 first, then on the other ranks; if it throws on any rank, every
+/// rank throws (rank 0's exception itself, the others a CaseError naming rank 0's refusal).
+void openOnRootFirst(const std::function<void()>& open);
+
+/// The stop signal the ranks agree on: the largest of their signals (0: none). Collective.
+int agreedStopSignal(int localSignal);
+
+}  // namespace wingbeat
