@@ -23,16 +23,29 @@ std::string shellQuoted(const std::string& s) {
   return r + "'";
 }
 
-/// The refusal of a rank count `wingbeat run` cannot use: a flapping run is one process, so
-/// more ranks would run the same member several times into one folder.
-void checkRanksPerCase(int ranks) {
+/// The refusal of a rank count `wingbeat run` cannot use: several ranks per member need a build
+/// with MPI and members that run on several ranks (one uniform LBM grid, src/run/RankedRun.hpp);
+/// otherwise more ranks would run the same member several times into one folder.
+void checkRanksPerCase(int ranks, const SweepPlan& plan) {
   if (ranks < 1)
     throw std::invalid_argument(fmt::format("--ranks-per-case {}: must be at least 1", ranks));
-  if (ranks > 1)
-    throw std::invalid_argument(fmt::format(
-        "--ranks-per-case {}: `wingbeat run` of a sweep member (a flapping case) runs as one process and is not "
-        "decomposed over MPI ranks; give --ranks-per-case 1 and use --threads for the cores of each task",
-        ranks));
+  if (ranks == 1) return;
+#if !defined(WINGBEAT_HAVE_MPI)
+  throw std::invalid_argument(fmt::format(
+      "--ranks-per-case {}: this wingbeat was built without MPI (-DWINGBEAT_MPI=OFF), so a member runs as one "
+      "process; give --ranks-per-case 1 and use --threads for the cores of each task",
+      ranks));
+#endif
+  for (std::size_t i = 0; i < plan.texts.size(); ++i) {
+    auto r = CaseReader::fromString(plan.texts[i], plan.cases[i].dirName);
+    const bool lbm = r.string("case.backend", std::string("lbm"), {"lbm", "quasi-steady"}) == "lbm";
+    const auto levels = r.integer("lbm.levels", 1);
+    if (!lbm || levels > 1)
+      throw std::invalid_argument(fmt::format(
+          "--ranks-per-case {}: member {} {}; only one uniform LBM grid (lbm.levels = 1) runs on several ranks. "
+          "Give --ranks-per-case 1 and use --threads for the cores of each task",
+          ranks, plan.cases[i].dirName, lbm ? "has nested grids" : "uses the quasi-steady backend"));
+  }
 }
 
 }  // namespace
@@ -73,8 +86,8 @@ std::string slurmScript(const SlurmScriptInputs& in) {
 
 SlurmEmitted emitSlurm(const SweepOptions& opt, const std::string& scriptPath, int ranksPerCase, int cpusPerTask,
                        const std::string& executable, std::ostream& log) {
-  checkRanksPerCase(ranksPerCase);
   const SweepPlan plan = planSweep(opt);
+  checkRanksPerCase(ranksPerCase, plan);
   SweepResult res = emptyResult(plan);
   log << fmt::format("wingbeat sweep {} --emit-slurm: {} members into {}\n", opt.casePath, plan.cases.size(),
                      plan.outDir.string());

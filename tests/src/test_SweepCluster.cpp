@@ -1,6 +1,7 @@
 // Tests: src/cli/SweepCluster (`wingbeat sweep --emit-slurm / --collect`). The job-array script
 // names every member folder exactly once (its member list is the sweep's product, in order) and
-// its array range covers the list; more ranks per member than `wingbeat run` uses are refused.
+// its array range covers the list; several ranks per member are refused for members that cannot
+// run on several ranks (nested grids, quasi-steady) and in a build without MPI.
 // End to end with the real executable and the quasi-steady backend: the script itself (run by
 // bash with SLURM_ARRAY_TASK_ID, as SLURM would) runs two of three members, --collect then
 // tabulates those two with the numbers of their own summary.json and counts the third missing;
@@ -93,13 +94,13 @@ TEST(SweepCluster, ScriptNamesEveryMemberOnce) {
   EXPECT_NE(script.find("'/opt/wb/wingbeat'"), std::string::npos);
   for (const auto& m : list) EXPECT_EQ(script.find(m), std::string::npos);  // members only in the list
 
-  // several ranks per member: --ntasks and srun (the generator), refused for a flapping member
+  // several ranks per member: --ntasks and srun (the generator; which members may use them:
+  // SeveralRanksPerMemberForUniformLbmMembersOnly)
   SlurmScriptInputs in{"j", "/l", "/o", "/x", 4, 3, 2};
   const std::string multi = slurmScript(in);
   EXPECT_NE(multi.find("#SBATCH --array=0-3\n"), std::string::npos);
   EXPECT_NE(multi.find("#SBATCH --ntasks=3\n"), std::string::npos);
   EXPECT_NE(multi.find("srun --ntasks="), std::string::npos);
-  EXPECT_THROW(emitSlurm(opt, (d / "job2.sh").string(), 2, 1, "/x", log), std::invalid_argument);
   fs::remove_all(d);
 }
 
@@ -152,5 +153,27 @@ TEST(SweepCluster, CollectTabulatesFinishedAndCountsMissing) {
   ASSERT_EQ(shell(sweep + " --no-plot --collect " + (d / "s").string() + out), 0);
   EXPECT_NE(slurp(d / "out.log").find("1 of 3 members finished, 2 missing"), std::string::npos) << slurp(d / "out.log");
   EXPECT_EQ(shell(sweep + " --no-plot --collect " + (d / "nowhere").string() + out), 2);
+  fs::remove_all(d);
+}
+
+TEST(SweepCluster, SeveralRanksPerMemberForUniformLbmMembersOnly) {
+  const fs::path d = freshDir("wingbeat_slurm_ranks");
+  const std::string tiny = std::string(WINGBEAT_SOURCE_DIR) + "/tests/parallel/tiny_flapping.toml";
+  SweepOptions opt;
+  opt.casePath = tiny;
+  opt.set = {"hinge.k_h=1e-6,2e-6"};
+  opt.outDir = (d / "uniform").string();
+  std::ostringstream log;
+#if defined(WINGBEAT_HAVE_MPI)
+  const auto e = emitSlurm(opt, (d / "job.sh").string(), 2, 1, "/x", log);
+  const std::string script = slurp(e.script);
+  EXPECT_NE(script.find("#SBATCH --ntasks=2\n"), std::string::npos) << script;
+  EXPECT_NE(script.find("srun --ntasks="), std::string::npos);
+#else
+  EXPECT_THROW(emitSlurm(opt, (d / "job.sh").string(), 2, 1, "/x", log), std::invalid_argument);
+#endif
+  opt.set = {"hinge.k_h=1e-6,2e-6", "lbm.levels=2"};  // nested members cannot be split
+  opt.outDir = (d / "nested").string();
+  EXPECT_THROW(emitSlurm(opt, (d / "job2.sh").string(), 2, 1, "/x", log), std::invalid_argument);
   fs::remove_all(d);
 }
