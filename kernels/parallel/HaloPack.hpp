@@ -7,7 +7,9 @@
 // the face (interpolated bounce-back, refill), so their exchange moves all 27 (allDirections).
 // Pack copies, in one kernel, the chosen populations of the two planes that leave through the
 // faces into one buffer, per face direction-major with the cell index x + nx y fastest; unpack
-// writes a received buffer into the two ghost planes. A plane index < 0 leaves that half of
+// writes a received buffer into the two ghost planes. PlaneSegment copies a rectangle of a plane
+// in a chosen direction set (a decomposed flow with bodies sends whole cells only near the
+// body). A plane index < 0 leaves that half of
 // the buffer untouched (a slab face on a real box face has no neighbour). Buffer length:
 // 2 x (directions) x nx ny values. One kernel per direction of transfer keeps the thread
 // synchronisations per exchange at two. No communication here (that is the caller's,
@@ -35,7 +37,51 @@ struct ZCrossing {
     for (int n = 0; n < 27; ++n) z.dir[z.count++] = n;
     return z;
   }
+  /// The 18 directions with c_z != sign.
+  static ZCrossing notCrossing(int sign) {
+    ZCrossing z;
+    for (int n = 0; n < 27; ++n)
+      if (D3Q27::cz(n) != sign) z.dir[z.count++] = n;
+    return z;
+  }
 };
+
+/// A rectangle x0 <= x < x1, y0 <= y < y1 of plane z and a set of directions: one segment of
+/// a face buffer, direction-major, x fastest.
+struct PlaneSegment {
+  int z = 0, x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+  ZCrossing dirs;
+  std::int64_t length() const { return std::int64_t(dirs.count) * (x1 - x0) * (y1 - y0); }
+};
+
+template <class T, class MemSpace, bool Pack>
+struct SegmentCopy {
+  typename PdfField<T, MemSpace>::view_type f;
+  Kokkos::View<T*, MemSpace> buffer;
+  PlaneSegment seg;
+  Box box;
+  std::int64_t offset = 0;
+  KOKKOS_INLINE_FUNCTION void operator()(std::int64_t i) const {
+    const int w = seg.x1 - seg.x0;
+    const std::int64_t area = std::int64_t(w) * (seg.y1 - seg.y0);
+    const int k = int(i / area);
+    const std::int64_t j = i % area;
+    const std::int64_t cell = box.index(seg.x0 + int(j % w), seg.y0 + int(j / w), seg.z);
+    if constexpr (Pack) buffer(offset + i) = f(cell, seg.dirs.dir[k]);
+    else f(cell, seg.dirs.dir[k]) = buffer(offset + i);
+  }
+};
+
+/// Copies `seg` between `pdf` and buffer[offset, offset + seg.length()). Does not fence.
+template <bool Pack, class T, class ExecSpace>
+void copySegment(const ExecSpace& space, const PdfField<T, typename ExecSpace::memory_space>& pdf,
+                 const PlaneSegment& seg, const Kokkos::View<T*, typename ExecSpace::memory_space>& buffer,
+                 std::int64_t offset) {
+  if (seg.length() <= 0) return;
+  SegmentCopy<T, typename ExecSpace::memory_space, Pack> k{pdf.f, buffer, seg, pdf.box, offset};
+  Kokkos::parallel_for(Pack ? "wingbeat::HaloPackSegment" : "wingbeat::HaloUnpackSegment",
+                       Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<std::int64_t>>(space, 0, seg.length()), k);
+}
 
 inline constexpr int kHaloDirections = 9;
 

@@ -132,6 +132,22 @@ class MovingBodies {
   /// (a decomposed block brings its ghost planes up to date there).
   void setAfterRefill(std::function<void(field_type&)> hook) { afterRefill_ = std::move(hook); }
   static constexpr int kLoadValuesPerBody = 16;
+  /// The cells near the bodies at t_s in `frame` (another block, e.g. the whole of a
+  /// decomposed one): the smallest box holding every body's band (Shape::band), empty if none.
+  geometry::Band bandsAt(double t_s, const geometry::LatticeFrame& frame) const {
+    geometry::Band u;
+    bool any = false;
+    for (const auto& b : bodies_) {
+      const geometry::Band bd = b.shape.band(b.motion(t_s).pose, frame);
+      if (bd.empty()) continue;
+      for (int d = 0; d < 3; ++d) {
+        u.lo[d] = any ? std::min(u.lo[d], bd.lo[d]) : bd.lo[d];
+        u.hi[d] = any ? std::max(u.hi[d], bd.hi[d]) : bd.hi[d];
+      }
+      any = true;
+    }
+    return u;
+  }
 
   /// Bodies at their pose of t_s: masks, links, bounce-back values and the loads at t_s, from
   /// `state` (the post-collision state the next pull step reads). Call scatter() next.

@@ -259,6 +259,8 @@ struct Flow {
   std::function<void(CheckpointReader&)> load;
   /// Several ranks: the stop signal all ranks act on (collective; null: one process).
   std::function<int(int)> agreeOnStop;
+  /// Several ranks: this rank's decomposition figures for summary.json (null: one process).
+  std::function<nlohmann::json()> rankReport;
 };
 
 template <class Backend>
@@ -351,6 +353,9 @@ void setupSlabs(const FlappingCase& c, Plan& p, Flow& f) {
     return agreedHit(scanUniformLattice<TT>(flow.lattice(), flow.frame(), o, tau, lim), flow.placement().offset());
   };
   f.agreeOnStop = agreedStopSignal;
+  f.rankReport = [b] {
+    return nlohmann::json{{"halo_bytes_sent_last_step", b->flow().haloBytesSentLastStep()}};
+  };
   f.backend = b;
 }
 #endif
@@ -811,6 +816,7 @@ RunResult runFlappingCase(const FlappingCase& c, const RunOptions& options) {
   if (o.status == "interrupted") o.checkpoint = checkpoints.writeOnStop(n, double(n) * p.s.dt_s);
   nlohmann::json j = finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get());
   addRankAgreement(j, driver.pitch().theta_rad(), opt.quiet);
+  if (f.rankReport) j.update(f.rankReport());  // rank 0's figures
   if (root) publishOutputs(dir.path(), driver.series(), j);
 
   RunResult res{o.status, 0, 0, 0, wallSince(t0), o.mlups, dir.path().string(), o.signal};

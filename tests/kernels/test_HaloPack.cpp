@@ -3,7 +3,8 @@
 // face direction-major; after the halves are swapped (what a periodic exchange with oneself
 // does), unpack writes them into the two ghost planes and leaves every other population alone;
 // whole-plane copies move all 27 populations, and a skipped face (plane < 0) leaves its half
-// of the buffer and its plane untouched.
+// of the buffer and its plane untouched; a segment moves exactly its rectangle's populations of
+// its direction set, at its buffer offset.
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 #include <set>
@@ -92,5 +93,36 @@ TEST(HaloPack, WholePlanesMoveEveryPopulationAndSkipAMissingFace) {
   for (int z = 0; z < b.nz; ++z)
     for (int c = 0; c < plane; ++c)
       for (int n = 0; n < 27; ++n) bad += at(d, c + plane * z, n) != (z == 4 ? at(s, c + plane * 3, n) : -1.0);
+  EXPECT_EQ(bad, 0);
+}
+
+TEST(HaloPack, SegmentsCopyARectangleInTheirDirections) {
+  using Exec = Kokkos::DefaultExecutionSpace;
+  using Mem = Exec::memory_space;
+  const Box b{6, 5, 3};
+  PdfField<double, Mem> src("src", b), dst("dst", b);
+  auto h = Kokkos::create_mirror_view(src.storage);
+  for (std::size_t i = 0; i < h.extent(0); ++i) h(i) = 1.0 + double(i);
+  Kokkos::deep_copy(src.storage, h);
+  Kokkos::deep_copy(dst.storage, -1.0);
+  const PlaneSegment out{1, 2, 5, 1, 3, ZCrossing::notCrossing(-1)};  // 3 x 2 cells, 18 directions
+  ASSERT_EQ(out.length(), 18 * 6);
+  PlaneSegment in = out;
+  in.z = 2;
+  Kokkos::View<double*, Mem> buf("buf", 4 + out.length());
+  copySegment<true, double>(Exec{}, src, out, buf, 4);
+  copySegment<false, double>(Exec{}, dst, in, buf, 4);
+  Kokkos::fence();
+  auto s = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, src.storage);
+  auto d = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, dst.storage);
+  auto at = [&](const auto& v, int cell, int n) { return v(PdfField<double, Mem>::guard + n * src.stride + cell); };
+  int bad = 0;
+  for (int z = 0; z < b.nz; ++z)
+    for (int y = 0; y < b.ny; ++y)
+      for (int x = 0; x < b.nx; ++x)
+        for (int n = 0; n < 27; ++n) {
+          const bool inside = z == 2 && x >= 2 && x < 5 && y >= 1 && y < 3 && D3Q27::cz(n) != -1;
+          bad += at(d, b.index(x, y, z), n) != (inside ? at(s, b.index(x, y, 1), n) : -1.0);
+        }
   EXPECT_EQ(bad, 0);
 }

@@ -2,15 +2,18 @@
 // into z slabs over the ranks of an MPI communicator (src/parallel/SlabSplit.hpp), each rank one
 // Kokkos process advancing its own planes. A rank stores its planes plus a ghost plane on each
 // side that has a neighbour rank (none on a real box face). One finest step:
-//   1. prepare(): the ghost planes receive the neighbours' boundary planes, all 27 populations
-//      (the refill and the interpolated bounce-back read whole neighbour cells); the bodies
+//   1. prepare(): the ghost planes receive the neighbours' boundary planes: the 9 populations
+//      that the pull step takes across the face on the whole plane, and the other 18 near the
+//      bodies (the bodies' bands at t_n in the whole block, + 2 cells in x and y), where the
+//      refill and the interpolated bounce-back read whole neighbour cells; the bodies
 //      move: masks and plate sides on every local plane, refill and links on the owned planes
 //      only (MovingBodies::setOwnedPlanes); the link and refill sums go through one
 //      MPI_Allreduce, so every rank holds the whole body's loads and integrates the same pitch
 //      ODE from them (the reduction gives every rank the same bits; src/run/FlappingRun.cpp
 //      checks theta across ranks at the end). Between the refill and the bounce-back values
-//      the ghosts receive the refilled planes (MovingBodies::setAfterRefill): the bounce-back
-//      of a link next to the cut reads cells that the neighbour has just refilled;
+//      the ghosts receive the refilled cells, all 27 populations near the bodies (the refill
+//      changes nothing else; MovingBodies::setAfterRefill): the bounce-back of a link next to
+//      the cut reads cells that the neighbour has just refilled;
 //   2. advance(): bounce-back values into the source copy, the pull stream-collide of the local
 //      block (the ghost planes are updated too, from a wrap, and overwritten by the next
 //      exchange before anything reads them), swap.
@@ -18,11 +21,13 @@
 // block is a periodic face there, and the layer's per-axis profile is the global one cut to
 // the local planes. One rank: no ghosts, the same operations as UniformBodyFlow, so the same
 // bits. With several ranks the load sums are added in another order: loads and theta agree
-// with one rank to round-off. Halo volume per rank and step: 2 exchanges x 2 faces x 27 nx ny
-// values. Units: SI at the interface, lattice inside. Test: tests/parallel (ctest label mpi).
+// with one rank to round-off. Halo values per neighbour and step: 9 nx ny + 45 per cell of the
+// bodies' rectangle (whole planes, 27 nx ny, once more before a divergence scan). Units: SI at the
+// interface, lattice inside. Test: tests/parallel (ctest label mpi).
 #pragma once
 #include <mpi.h>
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -79,7 +84,7 @@ class SlabBodyFlow {
         exchange_(comm, place_.lower, place_.upper) {
     auto& bodiesOfBlock = local_.bodies();
     bodiesOfBlock.setOwnedPlanes(place_.ghostBelow, place_.ghostBelow + place_.slab.planes);
-    if (place_.ranks > 1) bodiesOfBlock.setAfterRefill([this](auto&) { exchangeGhosts(); });
+    if (place_.ranks > 1) bodiesOfBlock.setAfterRefill([this](auto&) { exchangeGhosts(Stage::AfterRefill); });
     if (place_.ranks > 1)
       bodiesOfBlock.setLoadReduction([c = comm_](double* v, int n) {
         if (MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, c) != MPI_SUCCESS)
@@ -99,12 +104,8 @@ class SlabBodyFlow {
   double time_s() const { return local_.time_s(); }
   std::int64_t steps() const { return local_.steps(); }
   const std::vector<BodyLoadsSI>& loads() const { return local_.loads(); }
-  /// Bytes this rank sends per step (it receives as many).
-  std::int64_t haloBytesSentPerStep() const {
-    const std::int64_t face = kernels::haloLength(local_.frame().box, 27) * std::int64_t(sizeof(T));
-    return 2 * face * (place_.ghostBelow + place_.ghostAbove);
-  }
-  double exchangeSeconds() const { return exchange_s_; }
+  /// Bytes this rank sent in its last step's two exchanges (it received as many).
+  std::int64_t haloBytesSentLastStep() const { return haloValues_ * std::int64_t(sizeof(T)); }
 
   /// The global absorbing layer, cut to this rank's planes.
   void setSponge(const kernels::SpongeSpec& spec) {
@@ -123,12 +124,14 @@ class SlabBodyFlow {
 
   /// Bodies at t_n, loads at t_n summed over the ranks (see the header). Call advance() next.
   void prepare() {
-    exchangeGhosts();
+    haloValues_ = 0;
+    near_ = nearBodies();
+    exchangeGhosts(Stage::BeforeBodies);
     local_.prepare();
   }
   void advance() { local_.advance(); }
   /// The ghost planes again (collective): before a scan of the whole local block.
-  void refreshGhosts() { exchangeGhosts(); }
+  void refreshGhosts() { exchangeGhosts(Stage::Whole); }
   void step() {
     prepare();
     advance();
@@ -159,25 +162,69 @@ class SlabBodyFlow {
     return f;
   }
 
-  /// Boundary planes to the neighbours, their boundary planes into the ghosts (all 27).
-  void exchangeGhosts() {
+  /// What an exchange carries: before the bodies move, the 9 crossing populations of the whole
+  /// plane and the other 18 near the bodies; after the refill, all 27 near the bodies; whole
+  /// planes before a scan of the block.
+  enum class Stage { BeforeBodies, AfterRefill, Whole };
+
+  /// The bodies' bands at t_n in the whole block, widened by 2 cells in x and y (the refill and
+  /// the bounce-back read one cell beyond the band); the same on every rank.
+  geometry::Band nearBodies() {
+    geometry::Band b = local_.bodies().bandsAt(local_.time_s(), global_);
+    const int n[2] = {global_.box.nx, global_.box.ny};
+    for (int d = 0; d < 2; ++d) {
+      b.lo[d] = std::max(0, b.lo[d] - 2);
+      b.hi[d] = std::min(n[d], std::max(b.lo[d], b.hi[d] + 2));
+    }
+    return b;
+  }
+  /// The segments of a face buffer for plane z whose leaving populations have c_z = sign.
+  std::vector<kernels::PlaneSegment> segments(Stage stage, int z, int sign) const {
+    using kernels::ZCrossing;
+    const auto& box = local_.frame().box;
+    const kernels::PlaneSegment plane{z, 0, box.nx, 0, box.ny, ZCrossing::allDirections()};
+    kernels::PlaneSegment near{z, near_.lo[0], near_.hi[0], near_.lo[1], near_.hi[1], ZCrossing::allDirections()};
+    if (near_.empty()) near.x1 = near.x0;
+    if (stage == Stage::Whole) return {plane};
+    if (stage == Stage::AfterRefill) return {near};
+    auto crossing = plane, rest = near;
+    crossing.dirs = ZCrossing::of(sign);
+    rest.dirs = ZCrossing::notCrossing(sign);
+    return {crossing, rest};
+  }
+  /// Packs (or unpacks) the segments of plane z into buffer[offset, ...); returns the values.
+  template <bool Pack>
+  std::int64_t copyFace(const ExecSpace& space, Stage stage, int z, int sign, const Buffer& buffer,
+                        std::int64_t offset) {
+    std::int64_t n = 0;
+    for (const auto& seg : segments(stage, z, sign)) {
+      kernels::copySegment<Pack, T>(space, local_.lattice().state(), seg, buffer, offset + n);
+      n += seg.length();
+    }
+    return n;
+  }
+
+  /// Boundary planes to the neighbours, theirs into the ghosts (Stage says which populations).
+  void exchangeGhosts(Stage stage) {
     if (place_.ranks == 1) return;
     kernels::PhaseScope timed(kernels::Phase::Halo);
-    const double t0 = MPI_Wtime();
     ExecSpace space;
-    auto& a = local_.lattice().state();
     const int top = place_.localPlanes() - 1;
-    kernels::copyWholePlanes<true, T>(space, a, place_.ghostBelow ? 1 : -1, place_.ghostAbove ? top - 1 : -1, send_);
+    std::int64_t face = 0;
+    for (const auto& seg : segments(stage, 0, 1)) face += seg.length();
+    if (place_.ghostBelow) copyFace<true>(space, stage, 1, -1, send_, 0);
+    if (place_.ghostAbove) copyFace<true>(space, stage, top - 1, +1, send_, face);
     space.fence();
-    Kokkos::deep_copy(sendHost_, send_);
-    const std::int64_t face = kernels::haloLength(local_.frame().box, 27);
+    const auto used = std::make_pair(std::int64_t(0), 2 * face);
+    Kokkos::deep_copy(Kokkos::subview(sendHost_, used), Kokkos::subview(send_, used));
     exchange_.begin(sendHost_.data(), sendHost_.data() + face, recvHost_.data(), recvHost_.data() + face, int(face),
                     mpiType<T>());
     exchange_.finish();
-    Kokkos::deep_copy(recv_, recvHost_);
-    kernels::copyWholePlanes<false, T>(space, a, place_.ghostBelow ? 0 : -1, place_.ghostAbove ? top : -1, recv_);
+    Kokkos::deep_copy(Kokkos::subview(recv_, used), Kokkos::subview(recvHost_, used));
+    if (place_.ghostBelow) copyFace<false>(space, stage, 0, +1, recv_, 0);
+    if (place_.ghostAbove) copyFace<false>(space, stage, top, -1, recv_, face);
     space.fence();
-    exchange_s_ += MPI_Wtime() - t0;
+    haloValues_ += face * (place_.ghostBelow + place_.ghostAbove);
   }
 
   MPI_Comm comm_;
@@ -188,7 +235,8 @@ class SlabBodyFlow {
   HaloExchange exchange_;
   Buffer send_, recv_;
   typename Buffer::HostMirror sendHost_, recvHost_;
-  double exchange_s_ = 0;
+  geometry::Band near_;           ///< nearBodies() of the current step
+  std::int64_t haloValues_ = 0;   ///< values sent in the current step
 };
 
 }  // namespace wingbeat::parallel
