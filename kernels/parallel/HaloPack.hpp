@@ -3,16 +3,14 @@
 // below (z = 0) and one above (z = nz - 1) its own planes. A cell of the first own plane pulls
 // from the ghost plane below only the 9 populations with c_z = +1, one of the last own plane
 // from the ghost plane above only the 9 with c_z = -1; so a bulk-only face exchange moves 9
-// populations per face cell (ZCrossing). Moving bodies also read whole neighbour cells across
-// the face (interpolated bounce-back, refill), so their exchange moves all 27 (allDirections).
-// Pack copies, in one kernel, the chosen populations of the two planes that leave through the
-// faces into one buffer, per face direction-major with the cell index x + nx y fastest; unpack
-// writes a received buffer into the two ghost planes. PlaneSegment copies a rectangle of a plane
-// in a chosen direction set (a decomposed flow with bodies sends whole cells only near the
-// body). A plane index < 0 leaves that half of
-// the buffer untouched (a slab face on a real box face has no neighbour). Buffer length:
-// 2 x (directions) x nx ny values. One kernel per direction of transfer keeps the thread
-// synchronisations per exchange at two. No communication here (that is the caller's,
+// populations per face cell (ZCrossing). Pack copies, in one kernel, the populations that leave
+// through both faces into one buffer, per face direction-major with the cell index x + nx y
+// fastest; unpack writes a received buffer into the two ghost planes. Buffer length:
+// 2 x 9 nx ny values. One kernel per direction of transfer keeps the thread synchronisations
+// per exchange at two. Moving bodies also read whole neighbour cells across the face
+// (interpolated bounce-back, refill), but only near the body: PlaneSegment copies a rectangle
+// of a plane in a chosen direction set (9 crossing, the 18 others, or all 27), so a decomposed
+// flow with bodies sends whole cells only there. No communication here (that is the caller's,
 // src/parallel/mpi/). Units: lattice. Test: tests/kernels/test_HaloPack.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
@@ -22,7 +20,8 @@
 
 namespace wingbeat::kernels {
 
-/// A set of D3Q27 directions in direction order: the 9 with c_z = sign (+1 or -1), or all 27.
+/// A set of D3Q27 directions in direction order: the 9 with c_z = sign (+1 or -1), the 18
+/// others, or all 27.
 struct ZCrossing {
   int dir[27] = {};
   int count = 0;
@@ -85,14 +84,12 @@ void copySegment(const ExecSpace& space, const PdfField<T, typename ExecSpace::m
 
 inline constexpr int kHaloDirections = 9;
 
-/// Values in the buffer of one face of a box, `directions` populations per face cell.
-KOKKOS_INLINE_FUNCTION std::int64_t haloLength(const Box& b, int directions = kHaloDirections) {
-  return std::int64_t(directions) * b.nx * b.ny;
-}
+/// Values in the buffer of one face of a box.
+KOKKOS_INLINE_FUNCTION std::int64_t haloLength(const Box& b) { return std::int64_t(kHaloDirections) * b.nx * b.ny; }
 
-/// Two planes of a slab and their directions: entries [0, L) of a face buffer belong to plane
-/// zLow with directions `low`, entries [L, 2L) to plane zHigh with `high` (L = haloLength of
-/// the box for low.count directions; both sets have the same count). A plane < 0 is skipped.
+/// Two planes of a slab and their crossing directions: entries [0, L) of a face buffer belong
+/// to plane zLow with directions `low`, entries [L, 2L) to plane zHigh with `high`
+/// (L = haloLength of the box).
 struct HaloFaces {
   int zLow = 0, zHigh = 0;
   ZCrossing low, high;
@@ -105,13 +102,11 @@ struct HaloCopyPlanes {
   HaloFaces faces;
   std::int64_t plane = 0;  ///< cells per plane
   KOKKOS_INLINE_FUNCTION void operator()(std::int64_t i) const {
-    const std::int64_t half = std::int64_t(faces.low.count) * plane;
+    const std::int64_t half = kHaloDirections * plane;
     const bool high = i >= half;
-    const int z = high ? faces.zHigh : faces.zLow;
-    if (z < 0) return;
     const std::int64_t j = high ? i - half : i;
     const int k = int(j / plane);
-    const std::int64_t cell = plane * z + j % plane;
+    const std::int64_t cell = plane * (high ? faces.zHigh : faces.zLow) + j % plane;
     const int n = high ? faces.high.dir[k] : faces.low.dir[k];
     if constexpr (Pack) buffer(i) = f(cell, n);
     else f(cell, n) = buffer(i);
@@ -119,11 +114,9 @@ struct HaloCopyPlanes {
 };
 
 /// Values in the buffer of both faces of a box.
-KOKKOS_INLINE_FUNCTION std::int64_t haloFacesLength(const Box& b, int directions = kHaloDirections) {
-  return 2 * haloLength(b, directions);
-}
+KOKKOS_INLINE_FUNCTION std::int64_t haloFacesLength(const Box& b) { return 2 * haloLength(b); }
 
-/// Copies between the planes of `faces` and `buffer` (2 x count x nx ny values), one kernel.
+/// Copies between the planes of `faces` and `buffer` (haloFacesLength values), one kernel.
 /// Does not fence.
 template <bool Pack, class T, class ExecSpace>
 void copyHaloFaces(const ExecSpace& space, const PdfField<T, typename ExecSpace::memory_space>& pdf,
@@ -132,7 +125,7 @@ void copyHaloFaces(const ExecSpace& space, const PdfField<T, typename ExecSpace:
                                                               std::int64_t(pdf.box.nx) * pdf.box.ny};
   Kokkos::parallel_for(Pack ? "wingbeat::HaloPack" : "wingbeat::HaloUnpack",
                        Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<std::int64_t>>(
-                           space, 0, haloFacesLength(pdf.box, faces.low.count)),
+                           space, 0, haloFacesLength(pdf.box)),
                        k);
 }
 
@@ -153,14 +146,4 @@ void unpackHaloFaces(const ExecSpace& space, PdfField<T, typename ExecSpace::mem
                      const Kokkos::View<T*, typename ExecSpace::memory_space>& buffer) {
   copyHaloFaces<false>(space, pdf, HaloFaces{zLow, zHigh, ZCrossing::of(+1), ZCrossing::of(-1)}, buffer);
 }
-
-/// Whole cells: all 27 populations of planes zLow and zHigh into `buffer`
-/// (haloFacesLength(box, 27) values), or (Pack false) from it. Does not fence.
-template <bool Pack, class T, class ExecSpace>
-void copyWholePlanes(const ExecSpace& space, const PdfField<T, typename ExecSpace::memory_space>& pdf, int zLow,
-                     int zHigh, const Kokkos::View<T*, typename ExecSpace::memory_space>& buffer) {
-  const auto all = ZCrossing::allDirections();
-  copyHaloFaces<Pack>(space, pdf, HaloFaces{zLow, zHigh, all, all}, buffer);
-}
-
 }  // namespace wingbeat::kernels

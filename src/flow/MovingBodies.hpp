@@ -274,34 +274,24 @@ class MovingBodies {
                            });
     }
   }
-  /// Sums the per-process loads over the processes of the block (setLoadReduction).
+  /// Sums the per-process loads over the processes of the block (setLoadReduction): the
+  /// kLoadValuesPerBody sums of each body are gathered into one buffer, reduced, put back.
   void reduceLoads(kernels::BodyLoads* bl, double (&extra)[kernels::kMaxBodies][6]) const {
     if (!reduce_) return;
     constexpr int K = kLoadValuesPerBody;
-    std::vector<double> v(bodies_.size() * K);
-    for (std::size_t b = 0; b < bodies_.size(); ++b) {
-      double* p = v.data() + b * K;
-      for (int d = 0; d < 3; ++d) {
-        p[d] = bl[b].force[d];
-        p[3 + d] = bl[b].moment[d];
-        p[7 + d] = bl[b].normalMoment[d];
-        p[10 + d] = extra[b][d];
-        p[13 + d] = extra[b][3 + d];
-      }
-      p[6] = bl[b].normalForce;
-    }
-    reduce_(v.data(), int(v.size()));
-    for (std::size_t b = 0; b < bodies_.size(); ++b) {
-      const double* p = v.data() + b * K;
-      for (int d = 0; d < 3; ++d) {
-        bl[b].force[d] = p[d];
-        bl[b].moment[d] = p[3 + d];
-        bl[b].normalMoment[d] = p[7 + d];
-        extra[b][d] = p[10 + d];
-        extra[b][3 + d] = p[13 + d];
-      }
-      bl[b].normalForce = p[6];
-    }
+    double v[kernels::kMaxBodies * K];
+    const auto sums = [&](std::size_t b) {
+      auto& l = bl[b];
+      return std::array<double*, K>{&l.force[0],  &l.force[1],  &l.force[2],  &l.moment[0],       &l.moment[1],
+                                    &l.moment[2], &l.normalForce, &l.normalMoment[0], &l.normalMoment[1],
+                                    &l.normalMoment[2], &extra[b][0], &extra[b][1], &extra[b][2], &extra[b][3],
+                                    &extra[b][4], &extra[b][5]};
+    };
+    for (std::size_t b = 0; b < bodies_.size(); ++b)
+      for (int k = 0; k < K; ++k) v[b * K + k] = *sums(b)[k];
+    reduce_(v, int(bodies_.size()) * K);
+    for (std::size_t b = 0; b < bodies_.size(); ++b)
+      for (int k = 0; k < K; ++k) *sums(b)[k] = v[b * K + k];
   }
   /// Links of every body at its current pose, the list regrown when it overflows.
   void findAllLinks() {

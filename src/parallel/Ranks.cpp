@@ -44,16 +44,12 @@ void minMaxOverRanks(double v, double& lo, double& hi) {
   MPI_Allreduce(&v, &lo, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
   MPI_Allreduce(&v, &hi, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
 }
-void barrier() {
-  if (g_size > 1) MPI_Barrier(MPI_COMM_WORLD);
-}
 #else
 void initialiseRanks(int&, char**&) {}
 void finaliseRanks() {}
 void abortRanks(int) {}
 int maxOverRanks(int v) { return v; }
 void minMaxOverRanks(double v, double& lo, double& hi) { lo = hi = v; }
-void barrier() {}
 #endif
 
 int worldRank() { return g_rank; }

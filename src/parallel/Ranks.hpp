@@ -25,7 +25,5 @@ inline bool rootRank() { return worldRank() == 0; }
 int maxOverRanks(int v);
 /// Smallest and largest v over the ranks. Collective.
 void minMaxOverRanks(double v, double& lo, double& hi);
-/// Waits for every rank. Collective.
-void barrier();
 
 }  // namespace wingbeat::parallel

@@ -263,8 +263,11 @@ struct Flow {
   std::function<nlohmann::json()> rankReport;
 };
 
+/// The hooks every LBM backend gives the driver: the flow step, the checkpoint and the backend.
 template <class Backend>
-void bindCheckpoint(Flow& f, const std::shared_ptr<Backend>& b) {
+void bindLbmBackend(Flow& f, const std::shared_ptr<Backend>& b) {
+  f.backend = b;
+  f.advance = [b] { b->advance(); };
   f.save = [b](CheckpointWriter& w) { b->checkpoint(w); };
   f.load = [b](CheckpointReader& r) { b->checkpoint(r); };
 }
@@ -345,8 +348,7 @@ void setupSlabs(const FlappingCase& c, Plan& p, Flow& f) {
                                    std::vector<BodySpec>{std::move(wing)}, plateTreatment(c));
   });
   b->flow().setSponge(g.sponge);
-  f.advance = [b] { b->advance(); };
-  bindCheckpoint(f, b);
+  bindLbmBackend(f, b);
   f.divergence = [b, o = g.rotationPoint_m, tau = g.units.tau(), lim = c.maxLatticeSpeed] {
     auto& flow = b->flow();
     flow.refreshGhosts();  // the ghosts hold a wrapped update until the next exchange
@@ -356,7 +358,6 @@ void setupSlabs(const FlappingCase& c, Plan& p, Flow& f) {
   f.rankReport = [b] {
     return nlohmann::json{{"halo_bytes_sent_last_step", b->flow().haloBytesSentLastStep()}};
   };
-  f.backend = b;
 }
 #endif
 
@@ -369,8 +370,7 @@ void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotW
   auto b = std::make_shared<LbmWingBackend<TT>>(p.planform, g.frame, g.faces, c.collision, g.units.tau(),
                                                 c.density_kgm3, g.rotationPoint_m, plateTreatment(c));
   b->flow().setSponge(g.sponge);
-  f.advance = [b] { b->advance(); };
-  bindCheckpoint(f, b);
+  bindLbmBackend(f, b);
   f.divergence = [b, frame = g.frame, o = g.rotationPoint_m, tau = g.units.tau(), lim = c.maxLatticeSpeed] {
     return scanUniformLattice<TT>(b->flow().lattice(), frame, o, tau, lim);
   };
@@ -381,7 +381,6 @@ void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotW
       const auto pose = geometry::Pose::fromEulerZYX(st.phi_rad, st.theta_rad, 0.0, g.rotationPoint_m);
       vtk->write(t, levels, output::WingSurface::fromPlanform(p.planform, pose));
     };
-  f.backend = b;
 }
 
 /// Several ranks: the z slabs of the uniform grid, in the grid's JSON and on the terminal.
@@ -414,8 +413,7 @@ void setupNested(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWr
     return std::make_unique<FlowT>(g.spec, g.origin0_m, g.dx0_m, g.dt0_s, c.density_kgm3, std::vector<BodySpec>{wing},
                                    plateTreatment(c));
   });
-  f.advance = [b] { b->advance(); };
-  bindCheckpoint(f, b);
+  bindLbmBackend(f, b);
   f.divergence = [b, o0 = g.origin0_m, dx0 = g.dx0_m, o = g.rotationPoint_m, lim = c.maxLatticeSpeed] {
     return scanHierarchy<TT>(b->flow().hierarchy(), o0, dx0, o, lim);
   };
@@ -447,7 +445,6 @@ void setupNested(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWr
   }
   f.cells = updatesPerCoarse / std::ldexp(1.0, c.levels - 1);  // cell updates per finest step
   f.grid = {{"per_level", perLevel}, {"bytes", bytes}, {"cell_updates_per_finest_step", f.cells}};
-  f.backend = b;
 }
 
 void nestedGridJson(const FlappingCase& c, const Plan& p, nlohmann::json& j) {

@@ -2,9 +2,8 @@
 // c_z = sign; pack copies exactly the leaving populations of the two own boundary planes, per
 // face direction-major; after the halves are swapped (what a periodic exchange with oneself
 // does), unpack writes them into the two ghost planes and leaves every other population alone;
-// whole-plane copies move all 27 populations, and a skipped face (plane < 0) leaves its half
-// of the buffer and its plane untouched; a segment moves exactly its rectangle's populations of
-// its direction set, at its buffer offset.
+// a segment moves exactly its rectangle's populations of its direction set, at its buffer
+// offset (a whole-plane segment all 27 of that plane).
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 #include <set>
@@ -84,21 +83,21 @@ TEST(HaloPack, PackThenUnpackMovesOnlyTheCrossingPopulations) {
     }
 }
 
-TEST(HaloPack, WholePlanesMoveEveryPopulationAndSkipAMissingFace) {
+TEST(HaloPack, WholePlaneSegmentMovesEveryPopulationOfItsPlaneOnly) {
   const Box b{4, 3, 5};
   const int plane = b.nx * b.ny;
   PdfField<double, Mem> src("src", b), dst("dst", b);
   fillDistinct(src, dst);
-  const std::int64_t face = haloLength(b, 27);
-  Kokkos::View<double*, Mem> buf("buf", haloFacesLength(b, 27));
-  Kokkos::deep_copy(buf, -2.0);
-  copyWholePlanes<true, double>(Exec{}, src, -1, 3, buf);  // no lower neighbour: lower half stays
+  const PlaneSegment out{3, 0, b.nx, 0, b.ny, ZCrossing::allDirections()};
+  PlaneSegment in = out;
+  in.z = 4;
+  ASSERT_EQ(out.length(), 27 * plane);
+  Kokkos::View<double*, Mem> buf("buf", out.length());
+  copySegment<true, double>(Exec{}, src, out, buf, 0);
   Kokkos::fence();
-  copyWholePlanes<false, double>(Exec{}, dst, -1, 4, buf);  // upper half into plane 4
+  copySegment<false, double>(Exec{}, dst, in, buf, 0);
   Kokkos::fence();
   const HostFields h(src, dst);
-  auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, buf);
-  for (std::int64_t i = 0; i < face; ++i) ASSERT_EQ(hb(i), -2.0) << i;
   int bad = 0;
   for (int z = 0; z < b.nz; ++z)
     for (int c = 0; c < plane; ++c)

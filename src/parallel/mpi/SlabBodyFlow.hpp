@@ -29,7 +29,6 @@
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <stdexcept>
-#include <string>
 #include <utility>
 #include <vector>
 #include "kernels/lattice/PhaseTimer.hpp"
@@ -84,13 +83,15 @@ class SlabBodyFlow {
         exchange_(comm, place_.lower, place_.upper) {
     auto& bodiesOfBlock = local_.bodies();
     bodiesOfBlock.setOwnedPlanes(place_.ghostBelow, place_.ghostBelow + place_.slab.planes);
-    if (place_.ranks > 1) bodiesOfBlock.setAfterRefill([this](auto&) { exchangeGhosts(Stage::AfterRefill); });
-    if (place_.ranks > 1)
+    if (place_.ranks > 1) {
+      bodiesOfBlock.setAfterRefill([this](auto&) { exchangeGhosts(Stage::AfterRefill); });
       bodiesOfBlock.setLoadReduction([c = comm_](double* v, int n) {
         if (MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, c) != MPI_SUCCESS)
           throw std::runtime_error("MPI_Allreduce of the body loads failed");
       });
-    const auto n = std::size_t(kernels::haloFacesLength(local_.frame().box, 27));
+    }
+    const auto& box = local_.frame().box;
+    const auto n = std::size_t(2) * 27 * box.nx * box.ny;  // both faces, whole cells at most
     send_ = Buffer("wingbeat::slabSend", n);
     recv_ = Buffer("wingbeat::slabRecv", n);
     sendHost_ = Kokkos::create_mirror_view(send_);
@@ -100,9 +101,7 @@ class SlabBodyFlow {
   const SlabPlacement& placement() const { return place_; }
   Lattice& lattice() { return local_.lattice(); }
   const geometry::LatticeFrame& frame() const { return local_.frame(); }
-  const geometry::LatticeFrame& globalFrame() const { return global_; }
   double time_s() const { return local_.time_s(); }
-  std::int64_t steps() const { return local_.steps(); }
   const std::vector<BodyLoadsSI>& loads() const { return local_.loads(); }
   /// Bytes this rank sent in its last step's two exchanges (it received as many).
   std::int64_t haloBytesSentLastStep() const { return haloValues_ * std::int64_t(sizeof(T)); }
@@ -132,11 +131,6 @@ class SlabBodyFlow {
   void advance() { local_.advance(); }
   /// The ghost planes again (collective): before a scan of the whole local block.
   void refreshGhosts() { exchangeGhosts(Stage::Whole); }
-  void step() {
-    prepare();
-    advance();
-  }
-
   template <class Ar>
   void checkpoint(Ar& ar) {
     local_.checkpoint(ar);
@@ -178,19 +172,26 @@ class SlabBodyFlow {
     }
     return b;
   }
+  /// The segments of one face buffer (at most two; no allocation in the step loop).
+  struct FaceSegments {
+    kernels::PlaneSegment seg[2];
+    int count = 0;
+    const kernels::PlaneSegment* begin() const { return seg; }
+    const kernels::PlaneSegment* end() const { return seg + count; }
+  };
   /// The segments of a face buffer for plane z whose leaving populations have c_z = sign.
-  std::vector<kernels::PlaneSegment> segments(Stage stage, int z, int sign) const {
+  FaceSegments segments(Stage stage, int z, int sign) const {
     using kernels::ZCrossing;
     const auto& box = local_.frame().box;
     const kernels::PlaneSegment plane{z, 0, box.nx, 0, box.ny, ZCrossing::allDirections()};
     kernels::PlaneSegment near{z, near_.lo[0], near_.hi[0], near_.lo[1], near_.hi[1], ZCrossing::allDirections()};
     if (near_.empty()) near.x1 = near.x0;
-    if (stage == Stage::Whole) return {plane};
-    if (stage == Stage::AfterRefill) return {near};
+    if (stage == Stage::Whole) return {{plane}, 1};
+    if (stage == Stage::AfterRefill) return {{near}, 1};
     auto crossing = plane, rest = near;
     crossing.dirs = ZCrossing::of(sign);
     rest.dirs = ZCrossing::notCrossing(sign);
-    return {crossing, rest};
+    return {{crossing, rest}, 2};
   }
   /// Packs (or unpacks) the segments of plane z into buffer[offset, ...); returns the values.
   template <bool Pack>
