@@ -6,12 +6,18 @@
 // lattice speed passed the limit (max(kSpeedLimit, 3 x lbm.max_lattice_speed); a flow at rest
 // away from the wing stays far below it), or a value is NaN/inf. The worst cell's populations
 // are copied to the host for the diagnosis (position in SI and relative to the hinge O,
-// local lattice Mach number |u| sqrt(3), tau). Units: lattice inside, SI in the report.
+// local lattice Mach number |u| sqrt(3), tau). The scan runs in two passes: the largest score
+// over chunks of kScanChunk consecutive cells, the directions outer and the cells inner so that
+// the compiler keeps the cells in vector lanes (the pass reads the field once, like half a
+// stream-collide step); only when that score reaches 1 does a MaxLoc pass find the cell. Both
+// passes add the populations in the same order in double, so they score every cell alike.
+// Units: lattice inside, SI in the report.
 // Test: tests/src/test_Divergence.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <Eigen/Core>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -43,6 +49,45 @@ std::string describeDivergence(const DivergenceHit& h, long step, double t_s, do
 
 namespace detail {
 
+constexpr int kScanChunk = 64;  ///< cells per work item of the first pass
+
+/// The score of one cell from its density deviation and momentum (lattice units), NaN -> 1e300.
+KOKKOS_INLINE_FUNCTION double divergenceScore(double drho, double jx, double jy, double jz, double speedLimit) {
+  const double rho = 1.0 + drho;
+  const double u = Kokkos::Experimental::sqrt(jx * jx + jy * jy + jz * jz) / Kokkos::Experimental::fabs(rho);
+  const double s = Kokkos::Experimental::fmax(Kokkos::Experimental::fabs(drho) / kDensityBand, u / speedLimit);
+  return (s == s) && s <= 1e300 ? s : 1e300;
+}
+
+/// The largest score of one block (first pass; see the header).
+template <class T, class ExecSpace, class View>
+double largestScore(const ExecSpace& space, const View& f, std::int64_t cells, double speedLimit) {
+  const int chunks = int((cells + kScanChunk - 1) / kScanChunk);
+  double worst = 0;
+  Kokkos::parallel_reduce(
+      "wingbeat::divergenceScanMax", Kokkos::RangePolicy<ExecSpace>(space, 0, chunks),
+      KOKKOS_LAMBDA(int chunk, double& m) {
+        const std::int64_t c0 = std::int64_t(chunk) * kScanChunk;
+        const int nc = int(cells - c0 < kScanChunk ? cells - c0 : kScanChunk);
+        double drho[kScanChunk], jx[kScanChunk], jy[kScanChunk], jz[kScanChunk];
+        for (int c = 0; c < kScanChunk; ++c) drho[c] = jx[c] = jy[c] = jz[c] = 0;
+        for (int n = 0; n < 27; ++n) {
+          const T* p = &f(c0, n);
+          const double cx = kernels::D3Q27::cx(n), cy = kernels::D3Q27::cy(n), cz = kernels::D3Q27::cz(n);
+          for (int c = 0; c < nc; ++c) {
+            const double v = p[c];
+            drho[c] += v;
+            jx[c] += cx * v;
+            jy[c] += cy * v;
+            jz[c] += cz * v;
+          }
+        }
+        for (int c = 0; c < nc; ++c) m = Kokkos::Experimental::fmax(m, divergenceScore(drho[c], jx[c], jy[c], jz[c], speedLimit));
+      },
+      Kokkos::Max<double>(worst));
+  return worst;
+}
+
 /// Score reduction over one block; returns (score, cell) of the worst cell.
 template <class T, class ExecSpace, class View>
 Kokkos::ValLocScalar<double, int> worstCell(const ExecSpace& space, const View& f, std::int64_t cells,
@@ -60,10 +105,7 @@ Kokkos::ValLocScalar<double, int> worstCell(const ExecSpace& space, const View& 
           j[1] += kernels::D3Q27::cy(n) * v;
           j[2] += kernels::D3Q27::cz(n) * v;
         }
-        const double rho = 1.0 + drho;
-        const double u = Kokkos::Experimental::sqrt(j[0] * j[0] + j[1] * j[1] + j[2] * j[2]) / Kokkos::Experimental::fabs(rho);
-        double s = Kokkos::Experimental::fmax(Kokkos::Experimental::fabs(drho) / kDensityBand, u / speedLimit);
-        if (!(s == s) || s > 1e300) s = 1e300;  // NaN or inf
+        const double s = divergenceScore(drho, j[0], j[1], j[2], speedLimit);
         if (s > b.val) {
           b.val = s;
           b.loc = c;
@@ -107,6 +149,7 @@ std::optional<DivergenceHit> scanUniformLattice(const Lattice& lat, const geomet
                                                 const Eigen::Vector3d& hinge_m, double tau, double maxLatticeSpeed) {
   const double lim = divergenceSpeedLimit(maxLatticeSpeed);
   const auto& st = lat.state();
+  if (!(detail::largestScore<T>(lat.space(), st.f, st.box.cells(), lim) >= 1)) return std::nullopt;
   const auto best = detail::worstCell<T>(lat.space(), st.f, st.box.cells(), lim);
   if (!(best.val >= 1)) return std::nullopt;
   DivergenceHit h;
@@ -125,6 +168,7 @@ std::optional<DivergenceHit> scanHierarchy(const Hierarchy& g, const Eigen::Vect
   const double lim = divergenceSpeedLimit(maxLatticeSpeed);
   for (int l = 0; l < g.levels(); ++l) {
     const auto& st = g.state(l);
+    if (!(detail::largestScore<T>(g.space(), st.f, g.block(l).cells(), lim) >= 1)) continue;
     const auto best = detail::worstCell<T>(g.space(), st.f, g.block(l).cells(), lim);
     if (!(best.val >= 1)) continue;
     DivergenceHit h;

@@ -2,7 +2,8 @@
 // reports it: a NaN population (non-finite), a cell whose lattice speed 0.6 passes the limit
 // 0.4 (populations +-0.3 along +-x: rho = 1, u = 0.6), a density outside [0.5, 1.5]; its
 // position is the lattice node x = origin + i dx in SI and relative to the hinge point; a state
-// at rest passes. The diagnosis names the step, the level, tau and the keys to change.
+// at rest passes; a bad cell anywhere, also in the partial last chunk of the first pass, is
+// found. The diagnosis names the step, the level, tau and the keys to change.
 #include <gtest/gtest.h>
 #include "kernels/stream/UniformLattice.hpp"
 #include "src/case/FlappingCase.hpp"
@@ -90,4 +91,21 @@ TEST(Divergence, DensityOutsideBand) {
   const auto h = scanUniformLattice<double>(lat, frame(b), Eigen::Vector3d::Zero(), 0.6, 0.1);
   ASSERT_TRUE(h.has_value());
   EXPECT_NEAR(h->rho, 1.51, 1e-12);
+}
+
+TEST(Divergence, EveryCellOfThePartialLastChunkIsScanned) {
+  // 7 x 5 x 3 = 105 cells: one whole chunk of 64 and a partial one of 41
+  const kernels::Box b{7, 5, 3};
+  kernels::FaceSet faces;
+  for (auto& k : faces.kind) k = kernels::FaceKind::Periodic;
+  Lattice lat(b, faces, kernels::CollisionKind::Bgk);
+  const int rest = direction(0, 0, 0);
+  for (const int cell : {0, 63, 64, 104}) {
+    Kokkos::deep_copy(lat.state().storage, 0.0);
+    const int x = cell % b.nx, y = (cell / b.nx) % b.ny, z = cell / (b.nx * b.ny);
+    setPopulation(lat, x, y, z, rest, -0.6);  // rho = 0.4: outside the band
+    const auto h = scanUniformLattice<double>(lat, frame(b), Eigen::Vector3d::Zero(), 0.6, 0.1);
+    ASSERT_TRUE(h.has_value()) << "cell " << cell;
+    EXPECT_EQ(h->cell[0] + b.nx * (h->cell[1] + b.ny * h->cell[2]), cell);
+  }
 }
