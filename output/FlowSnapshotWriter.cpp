@@ -44,4 +44,25 @@ SnapshotBytes FlowSnapshotWriter::write(double time_s, const std::vector<ImageLe
   return b;
 }
 
+SnapshotBytes FlowSnapshotWriter::writePieces(double time_s, const ImageLevel* piece, const WingSurface& wing) {
+  if (!options_.controller) throw std::logic_error("FlowSnapshotWriter::writePieces needs SnapshotOptions::controller");
+  SnapshotBytes b;
+  const std::string id = fmt::format("{:06d}", count_);
+  const std::string flowName = options_.flowName + "_" + id + ".vthb";
+  const bool root = options_.controller->GetLocalProcessId() == 0;
+  if (piece) {
+    b.flow = writeImageLevelPieces((fs::path(dir_) / flowName).string(), *piece, time_s, options_.controller,
+                                   options_.image);
+    if (root) b.collections += flowPvd_.add(time_s, flowName);
+  }
+  if (root) {
+    const std::string name = options_.wingName + "_" + id + ".vtp";
+    b.wing = writeWingSurfaceVtp((fs::path(dir_) / name).string(), wing, time_s);
+    b.collections += wingPvd_.add(time_s, name);
+  }
+  ++count_;
+  total_ += b.total();
+  return b;
+}
+
 }  // namespace wingbeat::output

@@ -14,8 +14,13 @@
 //     // nested grid: wingbeat::flowSnapshot(hierarchy, frame0, rho0, writer.options().sampling)
 //     auto bytes = writer.write(t, levels, output::WingSurface::fromPlanform(planform, pose));
 //   }
-// Units: SI. Test: tests/output/test_VtkOutput.cpp (FlowSnapshotWriter.*)
+// A run on several processes gives the writer their controller (SnapshotOptions::controller)
+// and calls writePieces on every process with its own piece of the level; rank 0 writes the
+// index, the wing and the collections (output/VtkImageLevels.hpp, writeImageLevelPieces).
+// Units: SI. Test: tests/output/test_VtkOutput.cpp (FlowSnapshotWriter.*), tests/parallel.
 #pragma once
+#include <vtkMultiProcessController.h>
+#include <vtkSmartPointer.h>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -32,6 +37,7 @@ struct SnapshotOptions {
   ImageWriteOptions image;    ///< compression
   std::string flowName = "flow";
   std::string wingName = "wing";
+  vtkSmartPointer<vtkMultiProcessController> controller;  ///< several processes: writePieces
 };
 
 struct SnapshotBytes {
@@ -49,6 +55,11 @@ class FlowSnapshotWriter {
   SnapshotBytes write(double time_s, const std::vector<ImageLevel>& levels, const WingSurface& wing) {
     return write(time_s, levels, &wing);
   }
+
+  /// One snapshot of one level split over the controller's processes (collective): `piece` is
+  /// this process's part (may have no cells), null on every process when the sampling is
+  /// empty (then only the wing); the wing and the collections are written by rank 0.
+  SnapshotBytes writePieces(double time_s, const ImageLevel* piece, const WingSurface& wing);
 
   const SnapshotOptions& options() const { return options_; }
   const std::string& directory() const { return dir_; }

@@ -11,6 +11,12 @@
 // boxes are checked to nest on whole parent cells; a multiblock of plain images shows the
 // coarse cells under the fine ones in VTK < 9.3 (vtkImageData had no blanking there).
 // Sub-region and stride are decided beforehand by output/LevelSampling.hpp.
+// Pieces (a run on several processes): writeImageLevelPieces writes one level whose cells are
+// split over the processes of a vtkMultiProcessController, each process its own piece, with
+// vtkXMLPUniformGridAMRWriter: process r's non-empty piece is dataset r' of level 0 (r'
+// counts the non-empty pieces below r) in the file <name>/<name>_<r'>.vti, written by
+// process r; rank 0 writes the index with every piece's AMR box. Only the six integers of
+// each box are gathered, never the fields.
 // The snapshot is written into a temporary directory and moved into place (block folder
 // first, index last; output/AtomicFile.hpp). Units: SI. Test: tests/output/test_VtkOutput.cpp
 #pragma once
@@ -18,6 +24,8 @@
 #include <string>
 #include <vector>
 #include "output/ImageLevel.hpp"
+
+class vtkMultiProcessController;
 
 namespace wingbeat::output {
 
@@ -32,5 +40,12 @@ struct ImageWriteOptions {
 /// spacing ratio, AMR boxes off the parent cells) and std::runtime_error if VTK fails.
 std::uintmax_t writeImageLevels(const std::string& path, const std::vector<ImageLevel>& levels, double time_s,
                                 const ImageWriteOptions& options = {});
+
+/// Writes this process's piece of one level to `path` (collective over `controller`; see the
+/// header). `piece` may be empty (no cells here). Returns the bytes of the whole snapshot on
+/// every process. Throws std::invalid_argument for inconsistent arrays or no piece anywhere,
+/// std::runtime_error on every process if VTK fails on any.
+std::uintmax_t writeImageLevelPieces(const std::string& path, const ImageLevel& piece, double time_s,
+                                     vtkMultiProcessController* controller, const ImageWriteOptions& options = {});
 
 }  // namespace wingbeat::output

@@ -3,7 +3,9 @@
   scaling_threads.png  MLUPS against threads (bulk kernel and coupled case) with the parallel
                        efficiency E(T) = MLUPS(T) / (T MLUPS(1)) on a second axis;
   scaling_size.png     MLUPS against problem size: bulk n^3 cells, coupled case cells per chord;
-  scaling_phases.png   stacked bars of the per-phase wall-time shares of the coupled points.
+  scaling_phases.png   stacked bars of the per-phase wall-time shares of the coupled points;
+  scaling_ranks.png    (with a ranks scan) the coupled case on R ranks x T threads: MLUPS and
+                       share of bulk, with the halo exchange's share of the step loop.
 Usage: plot_scaling.py DIR"""
 import csv
 import sys
@@ -22,10 +24,11 @@ def read(d):
     with open(Path(d) / "scaling.csv") as f:
         rows = list(csv.DictReader(f))
     for r in rows:
-        for k in ("threads", "size"):
+        r.setdefault("ranks", "1")  # files written before the ranks scan existed
+        for k in ("threads", "size", "ranks"):
             r[k] = int(r[k])
         for k in r:
-            if k not in ("kind", "scan", "threads", "size"):
+            if k not in ("kind", "scan", "threads", "size", "ranks"):
                 r[k] = float(r[k])
     return rows
 
@@ -80,7 +83,7 @@ def phases_plot(rows, out):
     case = [r for r in rows if r["kind"] == "case"]
     if not case:
         return
-    labels = [f"{r['scan']}\nT={r['threads']}" + (f"\nc/dx={r['size']}" if r["size"] else "") for r in case]
+    labels = [f"{r['scan']}\n{r['ranks']}x{r['threads']}" + (f"\nc/dx={r['size']}" if r["size"] else "") for r in case]
     fig, ax = plt.subplots(figsize=(max(6, 0.8 * len(case) + 2), 4.5))
     bottom = [0.0] * len(case)
     colours = plt.get_cmap("tab20").colors
@@ -99,6 +102,28 @@ def phases_plot(rows, out):
     plt.close(fig)
 
 
+def ranks_plot(rows, out):
+    pts = [r for r in rows if r["kind"] == "case" and r["scan"] == "ranks"]
+    if not pts:
+        return
+    fig, ax = plt.subplots(figsize=(6, 4))
+    x = range(len(pts))
+    ax.bar(x, [r["mlups"] for r in pts], color="tab:blue", label="coupled MLUPS")
+    for i, r in enumerate(pts):
+        total = sum(r[q + "_s"] for q in PHASES) or 1.0
+        ax.annotate(f"{100 * r['share_of_bulk']:.0f} % of bulk\nhalo {100 * r['halo_s'] / total:.0f} %\n"
+                    f"{r['halo_bytes_per_rank_step'] / 1e3:.0f} kB/rank/step", (i, r["mlups"]), ha="center",
+                    va="bottom", fontsize=7)
+    ax.set_xticks(list(x))
+    ax.set_xticklabels([f"{r['ranks']} ranks x {r['threads']} threads" for r in pts], fontsize=8)
+    ax.set_ylabel("MLUPS")
+    ax.set_ylim(0, 1.35 * max(r["mlups"] for r in pts))
+    ax.set_title("coupled case: ranks x threads (measured)")
+    fig.tight_layout()
+    fig.savefig(out / "scaling_ranks.png", dpi=120)
+    plt.close(fig)
+
+
 def main():
     if len(sys.argv) != 2:
         print(__doc__)
@@ -108,7 +133,9 @@ def main():
     threads_plot(rows, d)
     size_plot(rows, d)
     phases_plot(rows, d)
-    print(f"wrote {d}/scaling_threads.png, scaling_size.png, scaling_phases.png")
+    ranks_plot(rows, d)
+    extra = ", scaling_ranks.png" if any(r["scan"] == "ranks" for r in rows) else ""
+    print(f"wrote {d}/scaling_threads.png, scaling_size.png, scaling_phases.png{extra}")
     return 0
 
 

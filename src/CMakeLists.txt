@@ -12,6 +12,9 @@ add_library(wingbeat_core STATIC ${WINGBEAT_CORE_SOURCES})
 if(WINGBEAT_MPI)
   # decomposed runs (src/parallel/mpi/, `mpirun -np N wingbeat run`): MPI is part of the core
   target_link_libraries(wingbeat_core PUBLIC MPI::MPI_CXX)
+  # a flow snapshot in pieces, one per rank (src/parallel/VtkRanks.cpp): VTK's MPI controller
+  find_package(VTK REQUIRED COMPONENTS ParallelMPI)
+  target_link_libraries(wingbeat_core PRIVATE VTK::ParallelMPI)
   target_compile_definitions(wingbeat_core PUBLIC WINGBEAT_HAVE_MPI=1)
 endif()
 # the plot command finds output/plot_*.py in the source tree through WINGBEAT_SOURCE_DIR

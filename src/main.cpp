@@ -3,7 +3,7 @@
 // failed run); 2 bad input (any command-line error, a refused case file), before anything runs;
 // 128 + signal for a run stopped by SIGINT (130) or SIGTERM (143) after its partial outputs.
 // Under an MPI launcher (`mpirun -np N wingbeat run CASE`, src/parallel/Ranks.hpp) only `run`
-// works on several ranks; rank 0 prints. A refusal is found by every rank alike and ends them
+// and `bench --case` work on several ranks; rank 0 prints. A refusal is found by every rank alike and ends them
 // all with 2; a runtime failure on several ranks aborts the job (MPI_Abort), since the other
 // ranks may be waiting in a collective.
 #include <CLI/CLI.hpp>
@@ -70,8 +70,10 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (parallel::worldSize() > 1 && !*run)
-      throw std::invalid_argument("only `wingbeat run` runs on several MPI ranks; start this command without mpirun");
+    const bool caseBench = *bench && !bopt.casePath.empty() && !bopt.scaling;
+    if (parallel::worldSize() > 1 && !*run && !caseBench)
+      throw std::invalid_argument(
+          "only `wingbeat run` and `wingbeat bench --case` run on several MPI ranks; start this command without mpirun");
     if (*run) return cli::runCommand(ropt, threads);
     if (*val) return cli::validateCommand(vopt, threads);
     if (*plot) return cli::plotRun(popt.dir, popt.compareDir);

@@ -2,6 +2,7 @@
 #include "src/bench/CaseBench.hpp"
 #include <Kokkos_Core.hpp>
 #include <unistd.h>
+#include <algorithm>
 #include <filesystem>
 #include <fmt/format.h>
 #include <fstream>
@@ -12,6 +13,7 @@
 #include "src/cli/TomlOverride.hpp"
 #include "kernels/lattice/PhaseTimer.hpp"
 #include "src/case/FlappingCase.hpp"
+#include "src/parallel/Ranks.hpp"
 #include "src/run/FlappingRun.hpp"
 
 namespace wingbeat::bench {
@@ -37,33 +39,45 @@ FlappingCase readCase(const CaseBenchOptions& o) {
 
 }  // namespace
 
+namespace {
+
+/// What rank 0 reads back from the run's summary.json (the other ranks have none).
+void readSummary(const fs::path& dir, CaseBenchResult& b) {
+  std::ifstream in(dir / "summary.json");
+  const auto s = nlohmann::json::parse(in);
+  b.timing = s.at("timing");
+  b.grid = s.at("grid");
+  b.loopWall_s = b.timing.at("total_s").get<double>();
+  b.cellUpdatesPerStep = b.grid.contains("cell_updates_per_finest_step")
+                             ? b.grid["cell_updates_per_finest_step"].get<double>()
+                             : b.grid["cell_count"].get<double>();
+  if (!s.contains("timing_per_rank")) return;
+  b.timingPerRank = s["timing_per_rank"];
+  b.haloBytesPerRankStep = s.value("halo_bytes_sent_last_step", 0.0);
+  for (const auto& r : b.timingPerRank)
+    b.haloMsPerStep = std::max(b.haloMsPerStep, 1e3 * r.value("halo", 0.0) / double(b.steps));
+}
+
+}  // namespace
+
 CaseBenchResult caseBench(const CaseBenchOptions& o) {
   FlappingCase c = readCase(o);
   c.plots = false;
   c.vtkPhases.clear();  // the solver is timed, not the flow-field output
   c.vtkEveryPeriods = 0;
-  const fs::path dir = fs::temp_directory_path() / fmt::format("wingbeat_bench_{}", ::getpid());
+  // one folder for all ranks: rank 0's process id (rank r writes in its ranks/<r>/)
+  const fs::path dir = fs::temp_directory_path() / fmt::format("wingbeat_bench_{}", parallel::fromRoot(::getpid()));
   RunOptions ro;
   ro.outDir = dir.string();
   ro.quiet = true;
   ro.maxSteps = o.steps;
   const RunResult r = runFlappingCase(c, ro);
   CaseBenchResult b;
-  {
-    std::ifstream in(dir / "summary.json");
-    const auto s = nlohmann::json::parse(in);
-    b.timing = s.at("timing");
-    b.grid = s.at("grid");
-  }
-  std::error_code ec;
-  fs::remove_all(dir, ec);
+  b.steps = o.steps;
+  b.ranks = parallel::worldSize();
+  if (parallel::rootRank()) readSummary(dir, b);
   if (r.status == "diverged") throw std::runtime_error("bench --case: the run diverged");
   b.mlups = r.mlups;
-  b.steps = o.steps;
-  b.loopWall_s = b.timing.at("total_s").get<double>();
-  b.cellUpdatesPerStep = b.grid.contains("cell_updates_per_finest_step")
-                             ? b.grid["cell_updates_per_finest_step"].get<double>()
-                             : b.grid["cell_count"].get<double>();
   b.collision = caseName(c.collision);
   b.precision = caseName(c.precision);
   b.threads = Kokkos::DefaultExecutionSpace::concurrency();
@@ -72,8 +86,12 @@ CaseBenchResult caseBench(const CaseBenchOptions& o) {
   lo.steps = o.bulkSteps;
   lo.precision = c.precision;
   lo.collision = c.collision;
-  b.bulkMlups = latticeBench(lo).mlups;
+  b.bulkMlups = parallel::sumOverRanks(latticeBench(lo).mlups);  // every rank at once: the machine's rate
   b.shareOfBulk = b.bulkMlups > 0 ? b.mlups / b.bulkMlups : 0;
+  if (parallel::rootRank()) {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
   return b;
 }
 
@@ -81,14 +99,21 @@ nlohmann::json CaseBenchResult::json() const {
   return {{"mlups", mlups},           {"bulk_mlups", bulkMlups}, {"share_of_bulk", shareOfBulk},
           {"steps", steps},           {"loop_wall_s", loopWall_s}, {"cell_updates_per_step", cellUpdatesPerStep},
           {"threads", threads},       {"collision", collision},  {"precision", precision},
-          {"grid", grid},             {"timing", timing}};
+          {"grid", grid},             {"timing", timing},        {"ranks", ranks},
+          {"halo_bytes_per_rank_step", haloBytesPerRankStep},      {"halo_ms_per_step", haloMsPerStep},
+          {"timing_per_rank", timingPerRank}};
 }
 
 std::string CaseBenchResult::text() const {
   std::string out = fmt::format("  {} steps, {:.3g} M cell updates per step, {:.2f} s: {:.2f} MLUPS\n", steps,
                                 cellUpdatesPerStep / 1e6, loopWall_s, mlups);
-  out += fmt::format("  bulk kernel ({} / {}, same threads): {:.2f} MLUPS; share of bulk {:.3f}\n", collision,
-                     precision, bulkMlups, shareOfBulk);
+  if (ranks > 1)
+    out += fmt::format("  {} ranks x {} threads: halo {:.0f} B per rank and step, exchange {:.3f} ms per step "
+                       "(slowest rank)\n",
+                       ranks, threads, haloBytesPerRankStep, haloMsPerStep);
+  out += fmt::format("  bulk kernel ({} / {}, {}): {:.2f} MLUPS; share of bulk {:.3f}\n", collision, precision,
+                     ranks > 1 ? fmt::format("{} ranks x {} threads at once, summed", ranks, threads) : "same threads",
+                     bulkMlups, shareOfBulk);
   const double total = timing.at("total_s").get<double>();
   out += "  timing:";
   for (int p = 0; p <= kernels::kPhaseCount; ++p) {

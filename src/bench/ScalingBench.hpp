@@ -5,7 +5,11 @@
 // Writes OUT/scaling.json, OUT/scaling.csv (one row per point: kind, threads, size, mlups,
 // share_of_bulk, parallel efficiency, seconds per phase) and the plots of
 // output/plot_scaling.py (OUT/scaling_threads.png, scaling_size.png, scaling_phases.png).
-// Parallel efficiency E(T) = MLUPS(T) / (T MLUPS(1)). Units: MLUPS, seconds.
+// Parallel efficiency E(T) = MLUPS(T) / (T MLUPS(1)). With `ranks` (R1, R2, ...) it also runs
+// the coupled case on R ranks x (N / R) threads through `launcher` (`LAUNCHER -np R wingbeat
+// --threads T bench --case ...`, src/bench/CaseBench.hpp): kind "case", scan "ranks", with the
+// halo bytes per rank and step and the exchange time per step (plot scaling_ranks.png).
+// Units: MLUPS, seconds, bytes.
 #pragma once
 #include <string>
 #include <vector>
@@ -23,6 +27,8 @@ struct ScalingOptions {
   long caseSteps = 40;
   std::string collision = "cumulant", precision = "float";
   std::string outDir = "scaling";
+  std::vector<int> ranks;           ///< empty: no ranks x threads scan
+  std::string launcher = "mpirun --bind-to none";  ///< words before "-np R"
 };
 
 /// Returns 0 when every point ran (and the plots were written where Python is available).

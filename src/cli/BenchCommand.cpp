@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include "output/AtomicFile.hpp"
 #include "src/bench/StreamTriad.hpp"
+#include "src/parallel/Ranks.hpp"
 
 namespace wingbeat::cli {
 
@@ -24,6 +25,10 @@ void addBenchOptions(CLI::App& b, BenchCommandOptions& o) {
   b.add_option("--max-threads", o.scan.maxThreads, "--scaling: threads 1..N (default all cores)")->check(CLI::Range(1, 4096));
   b.add_option("--sizes", o.scan.sizes, "--scaling: bulk box sides")->delimiter(',');
   b.add_option("--resolutions", o.scan.resolutions, "--scaling: cells per mean chord of the case")->delimiter(',');
+  b.add_option("--ranks", o.scan.ranks, "--scaling: also the case on R ranks x (max threads / R) threads, e.g. 1,2")
+      ->delimiter(',')
+      ->check(CLI::Range(1, 4096));
+  b.add_option("--launcher", o.scan.launcher, "--scaling --ranks: the MPI launcher before -np R (default \"mpirun --bind-to none\")");
   b.add_option("--case-steps", o.scan.caseSteps, "--scaling: coupling steps per case point")->check(CLI::Range(1, 1000000));
 }
 
@@ -83,11 +88,13 @@ int benchCommand(BenchCommandOptions& o) {
   co.set = o.set;
   co.steps = o.steps > 0 ? o.steps : 200;
   co.bulkN = o.bulk.n;
-  fmt::print("wingbeat bench --case {}: {} coupling steps, threads {}\n", o.casePath, co.steps,
-             Kokkos::DefaultExecutionSpace::concurrency());
+  const bool root = parallel::rootRank();  // several ranks: rank 0 reports
+  if (root)
+    fmt::print("wingbeat bench --case {}: {} coupling steps, {} ranks x {} threads\n", o.casePath, co.steps,
+               parallel::worldSize(), Kokkos::DefaultExecutionSpace::concurrency());
   const auto r = bench::caseBench(co);
-  fmt::print("{}", r.text());
-  if (!o.jsonPath.empty()) output::writeFileAtomically(o.jsonPath, r.json().dump(2) + "\n");
+  if (root) fmt::print("{}", r.text());
+  if (root && !o.jsonPath.empty()) output::writeFileAtomically(o.jsonPath, r.json().dump(2) + "\n");
   return 0;
 }
 

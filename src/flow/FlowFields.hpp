@@ -240,6 +240,15 @@ output::ImageLevel computeFlowFields(const ExecSpace& space,
   return level;
 }
 
+/// Where the nodes of a uniform lattice placed by `frame` sit, for output::planSampling.
+inline output::LevelGeometry levelGeometry(const geometry::LatticeFrame& frame) {
+  output::LevelGeometry g;
+  g.node0_m = {frame.origin_m[0], frame.origin_m[1], frame.origin_m[2]};
+  g.dx_m = frame.dx_m;
+  g.n = {frame.box.nx, frame.box.ny, frame.box.nz};
+  return g;
+}
+
 /// Uniform lattice (UniformLattice::state(), UniformBodyFlow::lattice().state()) placed by `frame`:
 /// the planned levels (0 or 1 of them). Pass UniformBodyFlow::solidMask() to hide closed bodies.
 template <class T, class ExecSpace>
@@ -249,10 +258,7 @@ std::vector<output::ImageLevel> flowSnapshot(const ExecSpace& space,
                                              const output::SamplingOptions& sampling, const FlowFieldOptions& opt = {},
                                              Kokkos::View<const std::uint8_t*, typename ExecSpace::memory_space> solid = {}) {
   kernels::PhaseScope timed(kernels::Phase::Output);
-  output::LevelGeometry g;
-  g.node0_m = {frame.origin_m[0], frame.origin_m[1], frame.origin_m[2]};
-  g.dx_m = frame.dx_m;
-  g.n = {frame.box.nx, frame.box.ny, frame.box.nz};
+  const output::LevelGeometry g = levelGeometry(frame);
   std::vector<output::ImageLevel> out;
   for (const auto& s : output::planSampling({g}, sampling))
     out.push_back(computeFlowFields<T>(space, state, {0, 0, 0}, g.n, s, units, opt, solid));

@@ -1,5 +1,6 @@
 #include "src/parallel/Ranks.hpp"
 #include <cstdlib>
+#include <initializer_list>
 #if defined(WINGBEAT_HAVE_MPI)
 #include <mpi.h>
 #endif
@@ -44,7 +45,24 @@ void minMaxOverRanks(double v, double& lo, double& hi) {
   MPI_Allreduce(&v, &lo, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
   MPI_Allreduce(&v, &hi, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
 }
+double sumOverRanks(double v) {
+  if (g_size > 1) MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return v;
+}
+int fromRoot(int v) {
+  if (g_size > 1) MPI_Bcast(&v, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  return v;
+}
+std::vector<double> gatherOnRoot(const std::vector<double>& v) {
+  if (g_size == 1) return v;
+  std::vector<double> all(g_rank == 0 ? v.size() * std::size_t(g_size) : 0);
+  MPI_Gather(v.data(), int(v.size()), MPI_DOUBLE, all.data(), int(v.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  return all;
+}
 #else
+double sumOverRanks(double v) { return v; }
+int fromRoot(int v) { return v; }
+std::vector<double> gatherOnRoot(const std::vector<double>& v) { return v; }
 void initialiseRanks(int&, char**&) {}
 void finaliseRanks() {}
 void abortRanks(int) {}

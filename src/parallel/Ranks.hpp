@@ -5,6 +5,7 @@
 // every query answers as the only rank and the reductions return their argument.
 // Test: tests/parallel (ctest label mpi) and tests/src/test_Ranks.cpp.
 #pragma once
+#include <vector>
 
 namespace wingbeat::parallel {
 
@@ -25,5 +26,12 @@ inline bool rootRank() { return worldRank() == 0; }
 int maxOverRanks(int v);
 /// Smallest and largest v over the ranks. Collective.
 void minMaxOverRanks(double v, double& lo, double& hi);
+/// Sum of v over the ranks (v itself with one rank). Collective.
+double sumOverRanks(double v);
+/// Rank 0's v on every rank. Collective.
+int fromRoot(int v);
+/// Every rank's `v` (all of the same length) on rank 0, rank by rank; empty on the other
+/// ranks; `v` itself with one rank. Collective.
+std::vector<double> gatherOnRoot(const std::vector<double>& v);
 
 }  // namespace wingbeat::parallel

@@ -22,6 +22,12 @@ struct Slab {
 /// the largest rank count the block allows.
 std::vector<Slab> costBalancedSlabs(const std::vector<double>& planeCost, int ranks);
 
+/// The same split with every cut on a multiple of `granule` planes (the last slab ends at the
+/// last plane): a flow snapshot that averages granule^3 nodes per output cell then finds each
+/// cell's nodes on one rank. Throws std::invalid_argument when granule < 1 or the ranks
+/// outnumber the granules (ceil(planes / granule)).
+std::vector<Slab> costBalancedSlabs(const std::vector<double>& planeCost, int ranks, int granule);
+
 /// Per-plane cost of a uniform block: nx ny cells, each updated 2^level times per level-0 step.
 std::vector<double> uniformPlaneCost(int planes, int nx, int ny, int level = 0);
 

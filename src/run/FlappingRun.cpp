@@ -44,6 +44,7 @@
 #include "src/run/RankedRun.hpp"
 #include "src/parallel/Ranks.hpp"
 #include "src/parallel/SlabSplit.hpp"
+#include "src/parallel/VtkRanks.hpp"
 #if defined(WINGBEAT_HAVE_MPI)
 #include <mpi.h>
 #include "src/parallel/mpi/SlabBodyFlow.hpp"
@@ -114,7 +115,8 @@ struct Plan {
   MemoryEstimate memory;
   double cellUpdatesPerStep = 0;  ///< LBM cell updates per (finest) time step, estimated
   long totalSteps = 0, stepsPerPeriod = 0;
-  fs::path dir;
+  fs::path dir;     ///< this rank's folder (src/run/RankedRun.hpp, rankDirectory)
+  fs::path vtkDir;  ///< the flow snapshots, one folder for all ranks
 };
 
 /// The grid's units, with a refusal that names the keys (tau - 1/2 is proportional to
@@ -242,6 +244,7 @@ Plan planRun(const FlappingCase& c, const RunOptions& opt) {
     p.dir = opt.restartDir;
   }
   refuseOnSeveralRanks(c, p.uniform ? p.uniform->frame.box.nz : 0);
+  p.vtkDir = p.dir / "vtk";
   p.dir = rankDirectory(p.dir);
   return p;
 }
@@ -319,6 +322,12 @@ void printUniformGrid(const Plan& p, const nlohmann::json& j) {
              j["mach_tip"].get<double>(), g.sponge.cells);
 }
 
+/// The wing's surface for a snapshot: the planform in the pose of the state (rotation point O).
+output::WingSurface wingSurfaceAt(const geometry::Planform& planform, const coupling::WingState& st,
+                                  const Eigen::Vector3d& o) {
+  return output::WingSurface::fromPlanform(planform, geometry::Pose::fromEulerZYX(st.phi_rad, st.theta_rad, 0.0, o));
+}
+
 /// The plate's edge smearing and swept-load spreading the case asks for.
 PlateTreatment plateTreatment(const FlappingCase& c) { return {c.plateEdgeBlend_cells, c.sweptSpreadSteps}; }
 
@@ -338,14 +347,15 @@ std::optional<DivergenceHit> agreedHit(std::optional<DivergenceHit> hit, int zOf
   return h;
 }
 
-/// The uniform grid split into z slabs over the ranks (src/parallel/mpi/SlabBodyFlow.hpp).
+/// The uniform grid split into z slabs over the ranks (src/parallel/mpi/SlabBodyFlow.hpp); a
+/// flow snapshot is written in pieces, one per rank.
 template <class TT>
-void setupSlabs(const FlappingCase& c, Plan& p, Flow& f) {
+void setupSlabs(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWriter* vtk) {
   using FlowT = parallel::SlabBodyFlow<TT>;
   const auto& g = *p.uniform;
   auto b = std::make_shared<LbmWingBackend<TT, FlowT>>(p.planform, g.rotationPoint_m, [&](BodySpec wing) {
     return std::make_unique<FlowT>(MPI_COMM_WORLD, g.frame, g.faces, c.collision, g.units.tau(), c.density_kgm3,
-                                   std::vector<BodySpec>{std::move(wing)}, plateTreatment(c));
+                                   std::vector<BodySpec>{std::move(wing)}, plateTreatment(c), slabGranule(c));
   });
   b->flow().setSponge(g.sponge);
   bindLbmBackend(f, b);
@@ -354,6 +364,11 @@ void setupSlabs(const FlappingCase& c, Plan& p, Flow& f) {
     flow.refreshGhosts();  // the ghosts hold a wrapped update until the next exchange
     return agreedHit(scanUniformLattice<TT>(flow.lattice(), flow.frame(), o, tau, lim), flow.placement().offset());
   };
+  if (vtk)
+    f.snapshot = [b, g, vtk, &p](double t, const coupling::WingState& st) {
+      const auto piece = b->flow().snapshotPiece(g.units, vtk->options().sampling);
+      vtk->writePieces(t, piece ? &*piece : nullptr, wingSurfaceAt(p.planform, st, g.rotationPoint_m));
+    };
   f.agreeOnStop = agreedStopSignal;
   f.rankReport = [b] {
     return nlohmann::json{{"halo_bytes_sent_last_step", b->flow().haloBytesSentLastStep()}};
@@ -364,7 +379,7 @@ void setupSlabs(const FlappingCase& c, Plan& p, Flow& f) {
 template <class TT>
 void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWriter* vtk) {
 #if defined(WINGBEAT_HAVE_MPI)
-  if (parallel::worldSize() > 1) return setupSlabs<TT>(c, p, f);
+  if (parallel::worldSize() > 1) return setupSlabs<TT>(c, p, f, vtk);
 #endif
   const auto& g = *p.uniform;
   auto b = std::make_shared<LbmWingBackend<TT>>(p.planform, g.frame, g.faces, c.collision, g.units.tau(),
@@ -378,17 +393,16 @@ void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotW
     f.snapshot = [b, g, vtk, &p](double t, const coupling::WingState& st) {
       auto levels = flowSnapshot<TT>(b->flow().lattice().space(), b->flow().lattice().state(), g.frame, g.units,
                                      vtk->options().sampling);
-      const auto pose = geometry::Pose::fromEulerZYX(st.phi_rad, st.theta_rad, 0.0, g.rotationPoint_m);
-      vtk->write(t, levels, output::WingSurface::fromPlanform(p.planform, pose));
+      vtk->write(t, levels, wingSurfaceAt(p.planform, st, g.rotationPoint_m));
     };
 }
 
 /// Several ranks: the z slabs of the uniform grid, in the grid's JSON and on the terminal.
-void addSlabs(const Plan& p, nlohmann::json& grid, bool quiet) {
+void addSlabs(const FlappingCase& c, const Plan& p, nlohmann::json& grid, bool quiet) {
   if (parallel::worldSize() == 1) return;
   const auto& b = p.uniform->frame.box;
-  const auto slabs =
-      parallel::costBalancedSlabs(parallel::uniformPlaneCost(b.nz, b.nx, b.ny), parallel::worldSize());
+  const auto slabs = parallel::costBalancedSlabs(parallel::uniformPlaneCost(b.nz, b.nx, b.ny), parallel::worldSize(),
+                                                 slabGranule(c));
   grid["ranks"] = parallel::worldSize();
   for (const auto& s : slabs) grid["slab_planes"].push_back(s.planes);
   if (!quiet) fmt::print("{} ranks, z slabs:\n{}", parallel::worldSize(), parallel::describeSlabs(slabs));
@@ -401,7 +415,7 @@ Flow buildUniformFlow(const FlappingCase& c, Plan& p, output::FlowSnapshotWriter
   f.cells = p.cellUpdatesPerStep;
   f.grid = uniformGridJson(c, p);
   if (!quiet) printUniformGrid(p, f.grid);
-  addSlabs(p, f.grid, quiet);
+  addSlabs(c, p, f.grid, quiet);
   return f;
 }
 
@@ -425,8 +439,7 @@ void setupNested(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWr
     f.snapshot = [b, frame0, vtk, &p, rp = g.rotationPoint_m, rho = c.density_kgm3](double t,
                                                                                     const coupling::WingState& st) {
       auto levels = flowSnapshot<TT>(b->flow().hierarchy(), frame0, rho, vtk->options().sampling);
-      const auto pose = geometry::Pose::fromEulerZYX(st.phi_rad, st.theta_rad, 0.0, rp);
-      vtk->write(t, levels, output::WingSurface::fromPlanform(p.planform, pose));
+      vtk->write(t, levels, wingSurfaceAt(p.planform, st, rp));
     };
     // all levels at one time only between level-0 steps: a due snapshot waits for that
     f.snapshotReady = [b] { return b->flow().levelsAligned(); };
@@ -506,17 +519,13 @@ Flow buildFlow(const FlappingCase& c, Plan& p, output::FlowSnapshotWriter* vtk, 
 std::unique_ptr<output::FlowSnapshotWriter> makeSnapshotWriter(const FlappingCase& c, const Plan& p,
                                                                output::SnapshotSchedule& schedule) {
   if (!(c.vtkEveryPeriods > 0 || !c.vtkPhases.empty()) || c.backend != Backend::Lbm) return nullptr;
-  if (parallel::worldSize() > 1) {
-    if (parallel::rootRank())
-      fmt::print("note: output.vtk_* asks for flow fields; a run on several ranks does not write them yet (no vtk/)\n");
-    return nullptr;
-  }
   output::SnapshotOptions so;
   so.sampling.stride = c.vtkStride;
+  so.controller = parallel::vtkController();
   schedule.period_s = p.T;
   schedule.everyPeriods = c.vtkEveryPeriods > 0 ? c.vtkEveryPeriods : 1.0;
   schedule.phases = c.vtkPhases;
-  return std::make_unique<output::FlowSnapshotWriter>((p.dir / "vtk").string(), so);
+  return std::make_unique<output::FlowSnapshotWriter>(p.vtkDir.string(), so);
 }
 
 void printCaseLine(const FlappingCase& c, const Plan& p, const Flow& f) {
@@ -813,6 +822,7 @@ RunResult runFlappingCase(const FlappingCase& c, const RunOptions& options) {
   if (o.status == "interrupted") o.checkpoint = checkpoints.writeOnStop(n, double(n) * p.s.dt_s);
   nlohmann::json j = finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get());
   addRankAgreement(j, driver.pitch().theta_rad(), opt.quiet);
+  addRankTimings(j, opt.quiet);
   if (f.rankReport) j.update(f.rankReport());  // rank 0's figures
   if (root) publishOutputs(dir.path(), driver.series(), j);
 

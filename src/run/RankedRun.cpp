@@ -3,9 +3,15 @@
 #include <cstdio>
 #include <exception>
 #include "src/case/CaseReader.hpp"
+#include "kernels/lattice/PhaseTimer.hpp"
 #include "src/parallel/Ranks.hpp"
 
 namespace wingbeat {
+
+int slabGranule(const FlappingCase& c) {
+  const bool snapshots = c.backend == Backend::Lbm && (c.vtkEveryPeriods > 0 || !c.vtkPhases.empty());
+  return snapshots ? c.vtkStride : 1;
+}
 
 void refuseOnSeveralRanks(const FlappingCase& c, int zPlanes) {
   const int n = parallel::worldSize();
@@ -20,9 +26,14 @@ void refuseOnSeveralRanks(const FlappingCase& c, int zPlanes) {
   if (c.checkpointEveryMinutes > 0)
     refuse("output.checkpoint_every_minutes would checkpoint the ranks at different steps; use "
            "output.checkpoint_every_periods");
+  const int granule = slabGranule(c), groups = (zPlanes + granule - 1) / granule;
   if (zPlanes < n)
     refuse(fmt::format("the grid has {} planes along z and each rank needs at least one; use at most {} ranks",
                        zPlanes, zPlanes));
+  if (groups < n)
+    refuse(fmt::format("the grid has {} planes along z, cut on whole output cells of output.vtk_stride = {} planes: "
+                       "at most {} ranks; use fewer ranks or a smaller output.vtk_stride",
+                       zPlanes, granule, groups));
 }
 
 std::filesystem::path rankDirectory(const std::filesystem::path& dir) {
@@ -53,6 +64,32 @@ void openOnRootFirst(const std::function<void()>& open) {
     }
   }
   throw CaseError("a rank other than 0 refused its output folder (its message above)");
+}
+
+void addRankTimings(nlohmann::json& j, bool quiet) {
+  if (parallel::worldSize() == 1) return;
+  using kernels::Phase;
+  const auto& t = kernels::phaseTimer();
+  std::vector<double> mine{t.total_s(), t.other_s()};
+  for (int p = 0; p < kernels::kPhaseCount; ++p) mine.push_back(t.seconds(Phase(p)));
+  const auto all = parallel::gatherOnRoot(mine);
+  if (!parallel::rootRank()) return;
+  if (!quiet) fmt::print("phase times per rank:\n");
+  const std::size_t n = mine.size();
+  nlohmann::json per = nlohmann::json::array();
+  for (int r = 0; r < parallel::worldSize(); ++r) {
+    const double* v = all.data() + n * std::size_t(r);
+    nlohmann::json one{{"total_s", v[0]}, {"other", v[1]}};
+    std::string line = fmt::format("  rank {}: {:.3g} s:", r, v[0]);
+    for (int p = 0; p < kernels::kPhaseCount; ++p) {
+      one[kernels::phaseKey(Phase(p))] = v[2 + p];
+      if (v[2 + p] > 0.01 * v[0])
+        line += fmt::format(" {} {:.1f} %,", kernels::phaseKey(Phase(p)), 100.0 * v[2 + p] / v[0]);
+    }
+    per.push_back(one);
+    if (!quiet) fmt::print("{}\n", line.substr(0, line.size() - (line.back() == ',' ? 1 : 0)));
+  }
+  j["timing_per_rank"] = per;
 }
 
 int agreedStopSignal(int localSignal) { return parallel::maxOverRanks(localSignal); }

@@ -1,5 +1,6 @@
 // Tests: output/AtomicFile, LevelSampling, VtkImageLevels, WingSurfaceVtp, PvdSeries,
-// SnapshotSchedule, FlowSnapshotWriter, src/flow/FlowFields.hpp and output/render_vortices.py.
+// SnapshotSchedule, FlowSnapshotWriter, writeImageLevelPieces (one process), src/flow/FlowFields.hpp
+// and output/render_vortices.py.
 // References: a solid-body rotation u = w x (X - c) with a linear density (VALIDATION-style
 // analytic field: curl u = 2 w, Q = |w|^2, p = rho0 cs^2 (dx/dt)^2 drho, all exact for
 // second-order differences of linear fields) on a 2-level GridHierarchy; AMR geometry from
@@ -7,10 +8,12 @@
 // is sigma sqrt(ln(Q0/Qiso)). Files are read back with VTK's own XML readers.
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
+#include <vtkAMRBox.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
 #include <vtkDataSetAttributes.h>
+#include <vtkDummyController.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkOverlappingAMR.h>
@@ -674,4 +677,53 @@ TEST(RenderVortices, QIsosurfaceOfAGaussianTube) {
   f.read(sig, 8);
   EXPECT_EQ(std::string(sig + 1, 3), "PNG");
   fs::remove_all(d);
+}
+
+// ---- writeImageLevelPieces ---------------------------------------------------------------------
+// On one process (vtkDummyController) the piece writer goes through the same gather, shared
+// temporary folder and parallel VTK writer as on several ranks (those: tests/parallel); the
+// file it writes reads back with the serial writer's cells and AMR box.
+
+TEST(VtkImageLevelPieces, OneProcessReadsBackAsTheSerialWriter) {
+  output::LevelGeometry g;
+  g.node0_m = {0.5e-3, 0.5e-3, 0.5e-3};
+  g.dx_m = 1e-3;
+  g.n = {12, 10, 8};
+  output::SamplingOptions o;
+  o.stride = 2;
+  const auto s = output::planSampling({g}, o).at(0);
+  const auto lv = gaussianTube(s, 6e-3, 2e-3, 1e4);
+  const fs::path d = scratch("vtk_pieces");
+  output::writeImageLevels((d / "serial.vthb").string(), {lv}, 0.25);
+  vtkNew<vtkDummyController> one;
+  const auto bytes = output::writeImageLevelPieces((d / "pieces.vthb").string(), lv, 0.25, one);
+  EXPECT_EQ(bytes, output::bytesUnder((d / "pieces").string()) + fs::file_size(d / "pieces.vthb"));
+  EXPECT_TRUE(fs::exists(d / "pieces" / "pieces_0.vti"));
+  EXPECT_FALSE(anyTemporary(d));
+  const auto a = readAmr(d / "serial.vthb"), b = readAmr(d / "pieces.vthb");
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(b->GetNumberOfLevels(), 1u);
+  ASSERT_EQ(b->GetNumberOfDataSets(0), 1u);
+  const auto ba = a->GetAMRBox(0, 0), bb = b->GetAMRBox(0, 0);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(ba.GetLoCorner()[k], bb.GetLoCorner()[k]);
+    EXPECT_EQ(ba.GetHiCorner()[k], bb.GetHiCorner()[k]);
+  }
+  for (const char* name : {"velocity", "pressure", "vorticity", "Q"}) {
+    vtkDataArray* x = a->GetDataSet(0, 0)->GetCellData()->GetArray(name);
+    vtkDataArray* y = b->GetDataSet(0, 0)->GetCellData()->GetArray(name);
+    ASSERT_TRUE(x && y) << name;
+    ASSERT_EQ(x->GetNumberOfValues(), y->GetNumberOfValues());
+    for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i) ASSERT_EQ(x->GetVariantValue(i).ToDouble(), y->GetVariantValue(i).ToDouble());
+  }
+}
+
+TEST(VtkImageLevelPieces, NoCellsAnywhereRefused) {
+  output::ImageLevel empty;
+  empty.sampling.stride = 1;
+  vtkNew<vtkDummyController> one;
+  EXPECT_THROW(output::writeImageLevelPieces((scratch("vtk_pieces_empty") / "f.vthb").string(), empty, 0.0, one),
+               std::invalid_argument);
+  EXPECT_THROW(output::writeImageLevelPieces((scratch("vtk_pieces_empty") / "f.vti").string(), empty, 0.0, one),
+               std::invalid_argument);
 }

@@ -36,7 +36,9 @@ set_tests_properties(mpi.TooManyRanksRefused PROPERTIES PASS_REGULAR_EXPRESSION 
 # `mpirun -np N wingbeat run` (src/parallel/mpi/SlabBodyFlow.hpp, src/run/RankedRun.hpp): the
 # tiny passive case of tiny_flapping.toml on 2 ranks (the slab cut through the wing) and on 3
 # (an uneven split of the box's planes), against one process; the 2-rank run is also continued
-# from its per-rank checkpoints (compare_ranks.py states the criteria). A nested case on two
+# from its per-rank checkpoints; both write flow snapshots in one piece per rank (stride 1 on 2
+# ranks; stride 2 on 3 ranks, the slabs cut on whole output cells: 4 + 2 + 4 planes), compared
+# with the single-process snapshots (compare_ranks.py states the criteria). A nested case on two
 # ranks is refused with exit 2 before anything is written.
 function(wingbeat_mpi_run_test name np)
   add_test(NAME ${name}
@@ -47,8 +49,18 @@ function(wingbeat_mpi_run_test name np)
                        ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 endfunction()
 string(REPLACE ";" " " _wb_mpi_flags_text "${_wb_mpi_flags}")
-wingbeat_mpi_run_test(mpi.FlappingTwoRanksMatchOneProcessAndRestart 2 --restart)
-wingbeat_mpi_run_test(mpi.FlappingThreeRanksUnevenMatchOneProcess 3)
+wingbeat_mpi_run_test(mpi.FlappingTwoRanksMatchOneProcessAndRestart 2 --restart --vtk-stride 1)
+wingbeat_mpi_run_test(mpi.FlappingThreeRanksUnevenMatchOneProcess 3 --vtk-stride 2)
+
+# `wingbeat bench --scaling --ranks 1,2` (src/bench/ScalingBench.hpp): the tiny case on 1 and 2
+# ranks through mpirun with the flags above; the CSV's ranks rows carry the halo bytes and the
+# exchange time (check_bench_ranks.py states the criteria).
+add_test(NAME mpi.BenchScalingRanksByThreads
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_ranks.py $<TARGET_FILE:wingbeat>
+                 "${MPIEXEC_EXECUTABLE} ${_wb_mpi_flags_text}" ${CMAKE_CURRENT_SOURCE_DIR}/tiny_flapping.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/bench_ranks)
+set_tests_properties(mpi.BenchScalingRanksByThreads PROPERTIES LABELS mpi TIMEOUT 300
+                     ENVIRONMENT "OMP_PROC_BIND=false;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 
 add_test(NAME mpi.NestedRunOnTwoRanksRefused
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${_wb_mpi_flags} $<TARGET_FILE:wingbeat> --threads 1

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Runs a flapping case on one process and on N MPI ranks and compares them (ctest label mpi).
 
-    compare_ranks.py WINGBEAT MPIEXEC "MPIFLAGS" N CASE WORKDIR [--restart]
+    compare_ranks.py WINGBEAT MPIEXEC "MPIFLAGS" N CASE WORKDIR [--restart] [--vtk-stride S]
 
 Pass criteria (exit 0), else exit 1 with the reason:
   - both runs finish; summary.json of the ranked run says `ranks` = N and every rank ended
@@ -9,6 +9,10 @@ Pass criteria (exit 0), else exit 1 with the reason:
   - every timeseries.csv column of the ranked run equals the single-process one to round-off:
     max |a - b| <= 1e-9 x (max |a| of the column) + 1e-300 (the ranks add the load sums in
     another order; double precision);
+  - --vtk-stride S: both runs write flow snapshots every half period with output.vtk_stride S;
+    the ranked run's .vthb has one level-0 piece per rank (each its own .vti file), and the
+    pieces put together equal the single-process snapshot cell for cell: every field within
+    1e-6 of its largest magnitude (float output of populations equal to round-off);
   - --restart: the ranked run's folder, its newest checkpoint of every rank damaged and its
     outputs removed, continued with --restart from the half-period checkpoints, reproduces the
     ranked run's timeseries.csv byte for byte.
@@ -32,11 +36,81 @@ def columns(path):
     return {h: [float(r[i]) for r in body] for i, h in enumerate(head)}
 
 
+def with_snapshots(case, work, stride):
+    """A copy of the case that writes flow snapshots every half period."""
+    text = open(case).read()
+    if "\n[output]\n" not in text:
+        sys.exit(f"FAIL: {case} has no [output] table to add the snapshots to")
+    text = text.replace("\n[output]\n", f"\n[output]\nvtk_every_periods = 0.5\nvtk_stride = {stride}\n")
+    path = os.path.join(work, "case_vtk.toml")
+    open(path, "w").write(text)
+    return path
+
+
+def level0(path):
+    """The level-0 pieces of a .vthb put together: {field: array (nz, ny, nx, comps)}, pieces."""
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    r = vtk.vtkXMLUniformGridAMRReader()
+    r.SetFileName(path)
+    r.SetMaximumLevelsToReadByDefault(0)
+    r.Update()
+    amr = r.GetOutput()
+    grids = [amr.GetDataSet(0, b) for b in range(amr.GetNumberOfDataSets(0))]
+    if any(g is None for g in grids):
+        sys.exit(f"FAIL: {path}: a piece named in the index could not be read")
+    h = grids[0].GetSpacing()
+    o = [min(g.GetOrigin()[a] for g in grids) for a in range(3)]
+    pieces = []
+    for g in grids:
+        first = [round((g.GetOrigin()[a] - o[a]) / h[a]) for a in range(3)]
+        dims = [d - 1 for d in g.GetDimensions()]
+        fields = {k: vtk_to_numpy(g.GetCellData().GetArray(k)).reshape(dims[2], dims[1], dims[0], -1)
+                  for k in ("velocity", "pressure", "vorticity", "Q")}
+        pieces.append((first, dims, fields))
+    lo = [min(p[0][a] for p in pieces) for a in range(3)]
+    hi = [max(p[0][a] + p[1][a] for p in pieces) for a in range(3)]
+    out = {k: np.full((hi[2] - lo[2], hi[1] - lo[1], hi[0] - lo[0], v.shape[-1]), np.nan)
+           for k, v in pieces[0][2].items()}
+    for first, dims, fields in pieces:
+        z, y, x = (first[a] - lo[a] for a in (2, 1, 0))
+        for k, v in fields.items():
+            out[k][z:z + dims[2], y:y + dims[1], x:x + dims[0]] = v
+    return out, len(pieces)
+
+
+def compare_snapshots(one, many, n):
+    import numpy as np
+    names = sorted(f for f in os.listdir(os.path.join(one, "vtk")) if f.endswith(".vthb"))
+    if not names or names != sorted(f for f in os.listdir(os.path.join(many, "vtk")) if f.endswith(".vthb")):
+        sys.exit(f"FAIL: snapshots differ: {names} vs {os.listdir(os.path.join(many, 'vtk'))}")
+    worst = 0.0
+    for name in names:
+        a, _ = level0(os.path.join(one, "vtk", name))
+        b, pieces = level0(os.path.join(many, "vtk", name))
+        files = os.listdir(os.path.join(many, "vtk", name[:-5]))
+        if pieces != n or len(files) != n:
+            sys.exit(f"FAIL: {name}: {pieces} pieces in the index, {len(files)} files; expected {n}")
+        for k in a:
+            if a[k].shape != b[k].shape or np.isnan(b[k]).any():
+                sys.exit(f"FAIL: {name}: {k}: the pieces do not tile the snapshot ({b[k].shape} vs {a[k].shape})")
+            err = np.abs(a[k] - b[k]).max() / (np.abs(a[k]).max() or 1.0)
+            worst = max(worst, err)
+            if err > 1e-6:
+                sys.exit(f"FAIL: {name}: {k}: max difference {err:.3e} of its scale > 1e-6")
+    print(f"{len(names)} snapshots: {n} pieces each, largest field difference {worst:.3e} of its scale (tolerance 1e-6)")
+
+
 def main():
     wingbeat, mpiexec, flags, n, case, work = sys.argv[1:7]
-    restart = "--restart" in sys.argv[7:]
+    extra = sys.argv[7:]
+    restart = "--restart" in extra
+    stride = int(extra[extra.index("--vtk-stride") + 1]) if "--vtk-stride" in extra else 0
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
+    if stride:
+        case = with_snapshots(case, work, stride)
     one, many = os.path.join(work, "one"), os.path.join(work, "many")
     mpi = [mpiexec, "-np", n] + flags.split()
     run([wingbeat, "--threads", "1", "run", case, "--quiet", "--out", one])
@@ -57,6 +131,8 @@ def main():
             sys.exit(f"FAIL: column {k}: max difference {err:.3e} of its scale > {TOL:g}")
     print(f"{n} ranks vs one process: {len(a)} columns x {len(a['t_s'])} rows, "
           f"largest difference {worst:.3e} of a column's scale (tolerance {TOL:g}); slabs {s['grid'].get('slab_planes')}")
+    if stride:
+        compare_snapshots(one, many, int(n))
     if restart:
         cont = os.path.join(work, "continued")
         shutil.copytree(many, cont)

@@ -21,6 +21,9 @@ TEST(Ranks, OneProcessIsTheOnlyRank) {
   parallel::minMaxOverRanks(2.5, lo, hi);
   EXPECT_EQ(lo, 2.5);
   EXPECT_EQ(hi, 2.5);
+  EXPECT_EQ(parallel::sumOverRanks(1.5), 1.5);
+  EXPECT_EQ(parallel::fromRoot(42), 42);
+  EXPECT_EQ(parallel::gatherOnRoot({1.0, 2.0}), (std::vector<double>{1.0, 2.0}));
   EXPECT_EQ(agreedStopSignal(15), 15);
 }
 

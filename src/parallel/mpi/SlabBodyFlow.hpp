@@ -23,17 +23,23 @@
 // bits. With several ranks the load sums are added in another order: loads and theta agree
 // with one rank to round-off. Halo values per neighbour and step: 9 nx ny + 45 per cell of the
 // bodies' rectangle (whole planes, 27 nx ny, once more before a divergence scan). Units: SI at the
-// interface, lattice inside. Test: tests/parallel (ctest label mpi).
+// interface, lattice inside. A flow snapshot is written in pieces, one per rank: the slabs are cut
+// on multiples of the snapshot's stride (`granule`), so each output cell lies on one rank, which
+// computes it from its own planes after a whole-plane exchange (src/parallel/SlabPiece.hpp).
+// Test: tests/parallel (ctest label mpi).
 #pragma once
 #include <mpi.h>
 #include <Kokkos_Core.hpp>
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
 #include "kernels/lattice/PhaseTimer.hpp"
 #include "kernels/parallel/HaloPack.hpp"
+#include "src/flow/FlowFields.hpp"
 #include "src/flow/UniformBodyFlow.hpp"
+#include "src/parallel/SlabPiece.hpp"
 #include "src/parallel/SlabSplit.hpp"
 #include "src/parallel/mpi/HaloExchange.hpp"
 
@@ -49,12 +55,14 @@ struct SlabPlacement {
   int offset() const { return slab.first - ghostBelow; }
   int localPlanes() const { return slab.planes + ghostBelow + ghostAbove; }
 
-  /// Throws std::invalid_argument (from costBalancedSlabs) when the ranks outnumber the planes.
-  static SlabPlacement of(MPI_Comm comm, const kernels::Box& global, bool periodicZ) {
+  /// Cuts on multiples of `granule` planes. Throws std::invalid_argument (from
+  /// costBalancedSlabs) when the ranks outnumber the planes or their groups.
+  static SlabPlacement of(MPI_Comm comm, const kernels::Box& global, bool periodicZ, int granule) {
     SlabPlacement s;
     MPI_Comm_size(comm, &s.ranks);
     MPI_Comm_rank(comm, &s.rank);
-    s.slab = costBalancedSlabs(uniformPlaneCost(global.nz, global.nx, global.ny), s.ranks).at(std::size_t(s.rank));
+    s.slab = costBalancedSlabs(uniformPlaneCost(global.nz, global.nx, global.ny), s.ranks, granule)
+                 .at(std::size_t(s.rank));
     if (s.ranks == 1) return s;
     const bool below = s.rank > 0 || periodicZ, above = s.rank < s.ranks - 1 || periodicZ;
     s.ghostBelow = below ? 1 : 0;
@@ -75,9 +83,9 @@ class SlabBodyFlow {
 
   SlabBodyFlow(MPI_Comm comm, const geometry::LatticeFrame& global, const kernels::FaceSet& faces,
                kernels::CollisionKind collision, double tau, double rho0_kgm3, std::vector<BodySpec> bodies,
-               const PlateTreatment& plates = {})
+               const PlateTreatment& plates = {}, int granule = 1)
       : comm_(comm), global_(global), globalFaces_(faces),
-        place_(SlabPlacement::of(comm, global.box, faces.kind[4] == kernels::FaceKind::Periodic)),
+        place_(SlabPlacement::of(comm, global.box, faces.kind[4] == kernels::FaceKind::Periodic, granule)),
         local_(localFrame(global, place_), localFaces(faces, place_), collision, tau, rho0_kgm3, std::move(bodies),
                plates),
         exchange_(comm, place_.lower, place_.upper) {
@@ -131,6 +139,19 @@ class SlabBodyFlow {
   void advance() { local_.advance(); }
   /// The ghost planes again (collective): before a scan of the whole local block.
   void refreshGhosts() { exchangeGhosts(Stage::Whole); }
+  /// This rank's piece of a flow snapshot of the whole grid (src/parallel/SlabPiece.hpp), or
+  /// nothing when the sampling of the whole grid is empty (the same on every rank). Collective:
+  /// the ghost planes are refreshed first.
+  std::optional<output::ImageLevel> snapshotPiece(const UnitConverter& units, const output::SamplingOptions& sampling) {
+    refreshGhosts();
+    kernels::PhaseScope timed(kernels::Phase::Output);
+    const auto plan = output::planSampling({levelGeometry(global_)}, sampling);
+    if (plan.empty()) return std::nullopt;
+    const auto& b = local_.frame().box;
+    const auto piece = slabPiece(plan[0], place_.slab, place_.offset());
+    return computeFlowFields<T>(local_.lattice().space(), local_.lattice().state(), {0, 0, 0}, {b.nx, b.ny, b.nz},
+                                piece, units);
+  }
   template <class Ar>
   void checkpoint(Ar& ar) {
     local_.checkpoint(ar);
