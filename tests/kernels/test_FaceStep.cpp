@@ -1,7 +1,8 @@
 // Tests: kernels/boundary/FaceStep.hpp — the split step (SIMD face rows, the other rows by the
 // bulk kernel or, with x faces, the row kernel with the x face rule at the row ends) gives the values of the reference order (bulk over every
 // row, then the scalar WallStreamCollide over every face cell) for a random state, all face
-// kinds (moving wall, moving inlet, outflow, periodic) and the absorbing layer fused in, with
+// kinds (moving wall, moving inlet, outflow, periodic; each x face kind at the row ends) and
+// the absorbing layer fused in, with
 // rows shorter and longer than a SIMD pack; and the fused sponge's sigma equals the listed one
 // (kernels/boundary/Sponge.hpp) on every cell.
 #include <gtest/gtest.h>
@@ -93,6 +94,16 @@ TEST(FaceStep, SplitEqualsScalarReferenceFloat) {
     EXPECT_LT(splitMinusReference<float>(Box{37, 6, 5}, mixedFaces(px), true), 1e-7) << px;
     EXPECT_LT(splitMinusReference<float>(Box{16, 5, 6}, mixedFaces(px), true), 1e-7) << px;
   }
+}
+
+TEST(FaceStep, RowEndsOfOutflowAndMovingWallXFaces) {
+  // the row-end rules of the other x face kinds: outflow at x = 0, a moving wall at x = nx - 1
+  FaceSet f = mixedFaces(false);
+  f.kind[0] = FaceKind::Outflow;
+  f.kind[1] = FaceKind::Wall;
+  f.velocity[1][0] = 0.01, f.velocity[1][1] = -0.02, f.velocity[1][2] = 0.015;
+  for (bool sponge : {false, true}) EXPECT_LT(splitMinusReference<double>(Box{21, 6, 5}, f, sponge), 1e-15) << sponge;
+  EXPECT_LT(splitMinusReference<float>(Box{37, 6, 5}, f, true), 1e-7);
 }
 
 TEST(FaceStep, FusedSpongeSigmaEqualsListedSigma) {
