@@ -53,7 +53,7 @@ void readSummary(const fs::path& dir, CaseBenchResult& b) {
                              : b.grid["cell_count"].get<double>();
   if (!s.contains("timing_per_rank")) return;
   b.timingPerRank = s["timing_per_rank"];
-  b.haloBytesPerRankStep = s.value("halo_bytes_sent_last_step", 0.0);
+  b.haloBytesPerRankStep = s.value("halo_bytes_sent_per_step", 0.0);
   for (const auto& r : b.timingPerRank)
     b.haloMsPerStep = std::max(b.haloMsPerStep, 1e3 * r.value("halo", 0.0) / double(b.steps));
 }

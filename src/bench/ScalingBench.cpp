@@ -108,6 +108,7 @@ void writeOutputs(const ScalingOptions& o, const std::vector<Point>& pts) {
 }  // namespace
 
 int scalingBench(const ScalingOptions& o) {
+  if (!o.ranks.empty()) (void)launchWords(o.launcher, 1);  // a bad launcher is refused before any point runs
   fs::create_directories(o.outDir);
   const int nMax = o.maxThreads > 0 ? o.maxThreads : int(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<Point> pts;

@@ -263,7 +263,7 @@ struct Flow {
   /// Several ranks: the stop signal all ranks act on (collective; null: one process).
   std::function<int(int)> agreeOnStop;
   /// Several ranks: this rank's decomposition figures for summary.json (null: one process).
-  std::function<nlohmann::json()> rankReport;
+  std::function<nlohmann::json(long steps)> rankReport;
 };
 
 /// The hooks every LBM backend gives the driver: the flow step, the checkpoint and the backend.
@@ -370,8 +370,10 @@ void setupSlabs(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWri
       vtk->writePieces(t, piece ? &*piece : nullptr, wingSurfaceAt(p.planform, st, g.rotationPoint_m));
     };
   f.agreeOnStop = agreedStopSignal;
-  f.rankReport = [b] {
-    return nlohmann::json{{"halo_bytes_sent_last_step", b->flow().haloBytesSentLastStep()}};
+  f.rankReport = [b](long steps) {
+    const auto& flow = b->flow();
+    return nlohmann::json{{"halo_bytes_sent_last_step", flow.haloBytesSentLastStep()},
+                          {"halo_bytes_sent_per_step", steps > 0 ? double(flow.haloBytesSent()) / double(steps) : 0.0}};
   };
 }
 #endif
@@ -812,6 +814,7 @@ RunResult runFlappingCase(const FlappingCase& c, const RunOptions& options) {
                              checkpointSchedule(c, p), opt.quiet);
   if (resume) checkpoints.load(*resume, p.T);  // then the same loop as from step 0
   refuseUnevenRestart(driver.stepsTaken());
+  const long stepsAtStart = driver.stepsTaken();  // a restart's halo counts start there
   StopSignalScope signals;
   auto publish = [&](Outcome o) {
     if (root)
@@ -823,7 +826,7 @@ RunResult runFlappingCase(const FlappingCase& c, const RunOptions& options) {
   nlohmann::json j = finalSummary(c, p, f, driver.series(), o, wallSince(t0), vtk.get());
   addRankAgreement(j, driver.pitch().theta_rad(), opt.quiet);
   addRankTimings(j, opt.quiet);
-  if (f.rankReport) j.update(f.rankReport());  // rank 0's figures
+  if (f.rankReport) j.update(f.rankReport(n - stepsAtStart));  // rank 0's figures
   if (root) publishOutputs(dir.path(), driver.series(), j);
 
   RunResult res{o.status, 0, 0, 0, wallSince(t0), o.mlups, dir.path().string(), o.signal};

@@ -111,8 +111,11 @@ class SlabBodyFlow {
   const geometry::LatticeFrame& frame() const { return local_.frame(); }
   double time_s() const { return local_.time_s(); }
   const std::vector<BodyLoadsSI>& loads() const { return local_.loads(); }
-  /// Bytes this rank sent in its last step's two exchanges (it received as many).
+  /// Bytes this rank sent in its last step's exchanges (it received as many).
   std::int64_t haloBytesSentLastStep() const { return haloValues_ * std::int64_t(sizeof(T)); }
+  /// Bytes this rank sent in every exchange so far: the steps' and the ghost refreshes before
+  /// the divergence scans and the snapshots.
+  std::int64_t haloBytesSent() const { return haloValuesTotal_ * std::int64_t(sizeof(T)); }
 
   /// The global absorbing layer, cut to this rank's planes.
   void setSponge(const kernels::SpongeSpec& spec) {
@@ -247,6 +250,7 @@ class SlabBodyFlow {
     if (place_.ghostAbove) copyFace<false>(space, stage, top, -1, recv_, face);
     space.fence();
     haloValues_ += face * (place_.ghostBelow + place_.ghostAbove);
+    haloValuesTotal_ += face * (place_.ghostBelow + place_.ghostAbove);
   }
 
   MPI_Comm comm_;
@@ -259,6 +263,7 @@ class SlabBodyFlow {
   typename Buffer::HostMirror sendHost_, recvHost_;
   geometry::Band near_;           ///< nearBodies() of the current step
   std::int64_t haloValues_ = 0;   ///< values sent in the current step
+  std::int64_t haloValuesTotal_ = 0;  ///< values sent in every exchange so far
 };
 
 }  // namespace wingbeat::parallel
