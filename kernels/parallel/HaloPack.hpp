@@ -53,6 +53,9 @@ struct PlaneSegment {
   std::int64_t length() const { return std::int64_t(dirs.count) * (x1 - x0) * (y1 - y0); }
 };
 
+/// One value per (x, y, direction k) of a segment: x fastest, so the x-runs are contiguous
+/// in both the plane and the buffer (vector loads on a host, coalesced on a GPU); no index
+/// division per value.
 template <class T, class MemSpace, bool Pack>
 struct SegmentCopy {
   typename PdfField<T, MemSpace>::view_type f;
@@ -60,14 +63,12 @@ struct SegmentCopy {
   PlaneSegment seg;
   Box box;
   std::int64_t offset = 0;
-  KOKKOS_INLINE_FUNCTION void operator()(std::int64_t i) const {
-    const int w = seg.x1 - seg.x0;
-    const std::int64_t area = std::int64_t(w) * (seg.y1 - seg.y0);
-    const int k = int(i / area);
-    const std::int64_t j = i % area;
-    const std::int64_t cell = box.index(seg.x0 + int(j % w), seg.y0 + int(j / w), seg.z);
-    if constexpr (Pack) buffer(offset + i) = f(cell, seg.dirs.dir[k]);
-    else f(cell, seg.dirs.dir[k]) = buffer(offset + i);
+  KOKKOS_INLINE_FUNCTION void operator()(int x, int y, int k) const {
+    const std::int64_t w = seg.x1 - seg.x0, h = seg.y1 - seg.y0;
+    const std::int64_t i = offset + (x - seg.x0) + w * ((y - seg.y0) + h * k);
+    const std::int64_t cell = box.index(x, y, seg.z);
+    if constexpr (Pack) buffer(i) = f(cell, seg.dirs.dir[k]);
+    else f(cell, seg.dirs.dir[k]) = buffer(i);
   }
 };
 
@@ -78,8 +79,10 @@ void copySegment(const ExecSpace& space, const PdfField<T, typename ExecSpace::m
                  std::int64_t offset) {
   if (seg.length() <= 0) return;
   SegmentCopy<T, typename ExecSpace::memory_space, Pack> k{pdf.f, buffer, seg, pdf.box, offset};
+  using Policy = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left, Kokkos::Iterate::Left>>;
+  const int tile = seg.x1 - seg.x0 < 256 ? seg.x1 - seg.x0 : 256;  // one x-run per tile (a GPU block of <= 256)
   Kokkos::parallel_for(Pack ? "wingbeat::HaloPackSegment" : "wingbeat::HaloUnpackSegment",
-                       Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<std::int64_t>>(space, 0, seg.length()), k);
+                       Policy(space, {seg.x0, seg.y0, 0}, {seg.x1, seg.y1, seg.dirs.count}, {tile, 1, 1}), k);
 }
 
 inline constexpr int kHaloDirections = 9;
@@ -95,19 +98,21 @@ struct HaloFaces {
   ZCrossing low, high;
 };
 
+/// One value per (cell c of the plane, direction slot k of both faces: k < 9 the lower face's,
+/// k >= 9 the upper face's): c fastest, contiguous in the plane and in the buffer; no index
+/// division per value.
 template <class T, class MemSpace, bool Pack>
 struct HaloCopyPlanes {
   typename PdfField<T, MemSpace>::view_type f;
   Kokkos::View<T*, MemSpace> buffer;
   HaloFaces faces;
   std::int64_t plane = 0;  ///< cells per plane
-  KOKKOS_INLINE_FUNCTION void operator()(std::int64_t i) const {
-    const std::int64_t half = kHaloDirections * plane;
-    const bool high = i >= half;
-    const std::int64_t j = high ? i - half : i;
-    const int k = int(j / plane);
-    const std::int64_t cell = plane * (high ? faces.zHigh : faces.zLow) + j % plane;
-    const int n = high ? faces.high.dir[k] : faces.low.dir[k];
+  KOKKOS_INLINE_FUNCTION void operator()(std::int64_t c, std::int64_t slot) const {
+    const int k = int(slot);
+    const bool high = k >= kHaloDirections;
+    const std::int64_t i = plane * k + c;
+    const std::int64_t cell = plane * (high ? faces.zHigh : faces.zLow) + c;
+    const int n = high ? faces.high.dir[k - kHaloDirections] : faces.low.dir[k];
     if constexpr (Pack) buffer(i) = f(cell, n);
     else f(cell, n) = buffer(i);
   }
@@ -121,12 +126,13 @@ KOKKOS_INLINE_FUNCTION std::int64_t haloFacesLength(const Box& b) { return 2 * h
 template <bool Pack, class T, class ExecSpace>
 void copyHaloFaces(const ExecSpace& space, const PdfField<T, typename ExecSpace::memory_space>& pdf,
                    const HaloFaces& faces, const Kokkos::View<T*, typename ExecSpace::memory_space>& buffer) {
-  HaloCopyPlanes<T, typename ExecSpace::memory_space, Pack> k{pdf.f, buffer, faces,
-                                                              std::int64_t(pdf.box.nx) * pdf.box.ny};
+  const std::int64_t plane = std::int64_t(pdf.box.nx) * pdf.box.ny;
+  HaloCopyPlanes<T, typename ExecSpace::memory_space, Pack> k{pdf.f, buffer, faces, plane};
+  using Policy = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<2, Kokkos::Iterate::Left, Kokkos::Iterate::Left>,
+                                       Kokkos::IndexType<std::int64_t>>;
+  const std::int64_t tile = plane < 256 ? plane : 256;  // a run of the plane per tile (a GPU block of <= 256)
   Kokkos::parallel_for(Pack ? "wingbeat::HaloPack" : "wingbeat::HaloUnpack",
-                       Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<std::int64_t>>(
-                           space, 0, haloFacesLength(pdf.box)),
-                       k);
+                       Policy(space, {0, 0}, {plane, std::int64_t(2 * kHaloDirections)}, {tile, 1}), k);
 }
 
 /// Packs the c_z = -1 populations of plane zLow and the c_z = +1 ones of plane zHigh of `pdf`
