@@ -69,54 +69,6 @@ struct WallRowStreamCollide {
     }
   }
 
-  /// The rule of the row-end lanes whose source leaves through x face `face` (0: x = 0, the
-  /// populations with c_x = +1; 1: x = nx - 1, c_x = -1), the same for every row, as
-  /// population() computes it: a wall's bounce-back from the cell's opposite population plus
-  /// 6 w c.u_w, an inlet's equilibrium (constant), an outflow's own population. `ruled` false
-  /// (population() per lane) when the face is periodic: the source then wraps and may leave
-  /// through a y or z face.
-  struct RowEnd {
-    bool ruled = false;
-    int dir[9], from[9];  ///< the 9 populations and the population of the cell they take
-    T add[9];
-    bool constant[9];
-  };
-  RowEnd ends[2];
-
-  /// Fills `ends` from the faces of `cell`; call once before launching.
-  void prepareRowEnds() {
-    for (int face = 0; face < 2; ++face) {
-      RowEnd& e = ends[face];
-      const int kind = cell.wall[face];
-      e.ruled = kind != int(FaceKind::Periodic);
-      const T* u = cell.uw[face];
-      int m = 0;
-      for (int n = 0; n < 27; ++n) {
-        const int cx = D3Q27::cx(n), cy = D3Q27::cy(n), cz = D3Q27::cz(n);
-        if (cx != (face == 0 ? 1 : -1)) continue;
-        const T cu = T(cx) * u[0] + T(cy) * u[1] + T(cz) * u[2];
-        e.dir[m] = n;
-        e.from[m] = kind == int(FaceKind::Wall) ? D3Q27::opposite(n) : n;
-        e.add[m] = kind == int(FaceKind::Wall) ? T(6.0 * D3Q27::w(n)) * cu : T(0);
-        e.constant[m] = kind == int(FaceKind::VelocityInlet);
-        if (e.constant[m]) {
-          const T usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-          e.add[m] = T(D3Q27::w(n)) * (T(3) * cu + T(4.5) * cu * cu - T(1.5) * usq);
-        }
-        ++m;
-      }
-    }
-  }
-  /// Lane `lane` (cell x of row (y, z), element `c` of a plane) of the 9 populations of end `face`.
-  void patchEnd(P* f, int face, int lane, int x, int y, int z, std::size_t c) const {
-    const RowEnd& e = ends[face];
-    for (int m = 0; m < 9; ++m) {
-      const int n = e.dir[m];
-      if (!e.ruled) f[n][lane] = cell.population(n, x, y, z);
-      else f[n][lane] = e.constant[m] ? e.add[m] : src[e.from[m] * stride + c] + e.add[m];
-    }
-  }
-
   void operator()(int i) const {
     const Box& b = cell.box;
     const int row = rows(i), y = row % b.ny, z = row / b.ny, nx = b.nx;
@@ -143,8 +95,12 @@ struct WallRowStreamCollide {
         }
       }
       // the row ends: populations whose source leaves through an x face or wraps along x
-      if (x0 == 0) patchEnd(f, 0, 0, 0, y, z, off);
-      if (x0 + W == nx) patchEnd(f, 1, W - 1, nx - 1, y, z, off + std::size_t(nx) - 1);
+      if (x0 == 0)
+        for (int n = 0; n < 27; ++n)
+          if (D3Q27::cx(n) == 1) f[n][0] = cell.population(n, 0, y, z);
+      if (x0 + W == nx)
+        for (int n = 0; n < 27; ++n)
+          if (D3Q27::cx(n) == -1) f[n][W - 1] = cell.population(n, nx - 1, y, z);
       Op::template collide<T, P>(f, cell.params);
       spongeRelaxPack(cell.sponge, f, x0, y, z);
       WINGBEAT_UNROLL
@@ -246,7 +202,6 @@ class FaceStep {
     if constexpr (std::is_same_v<mem_space, Kokkos::HostSpace>) {
       if (rows.extent(0) == 0) return;
       WallRowStreamCollide<T, Op> r{scalarRule<Op>(src, dst, p, sponge), src.data(), dst.data(), src.stride, rows};
-      r.prepareRowEnds();
       Kokkos::parallel_for(std::string("wingbeat::WallRowStreamCollide<") + Op::name + ">",
                            Kokkos::RangePolicy<ExecSpace>(space, 0, rows.extent(0)), r);
     }
