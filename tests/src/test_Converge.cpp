@@ -150,6 +150,8 @@ TEST(Converge, CommandOnTwoCoarseGridsOfATinyLbmCase) {
   EXPECT_NEAR(q["extrapolated"].get<double>(), (r2 * f1 - f2) / (r2 - 1), 1e-9 * std::abs(f1) + 1e-9);
   EXPECT_NEAR(q["gci_fine"].get<double>(), 3.0 * std::abs((f1 - f2) / f1) / (r2 - 1), 1e-12);
   EXPECT_NE(slurp(d / "c" / "convergence.csv").find("\nmean_lift_uN,lbm.cells_per_chord,2,"), std::string::npos);
-  if (plots) EXPECT_TRUE(fs::exists(d / "c" / "plots" / "convergence_mean_lift_uN.png")) << slurp(d / "log");
+  if (plots) {
+    EXPECT_TRUE(fs::exists(d / "c" / "plots" / "convergence_mean_lift_uN.png")) << slurp(d / "log");
+  }
   fs::remove_all(d);
 }
