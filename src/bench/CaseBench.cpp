@@ -37,10 +37,6 @@ FlappingCase readCase(const CaseBenchOptions& o) {
   return c;
 }
 
-}  // namespace
-
-namespace {
-
 /// What rank 0 reads back from the run's summary.json (the other ranks have none).
 void readSummary(const fs::path& dir, CaseBenchResult& b) {
   std::ifstream in(dir / "summary.json");
