@@ -26,43 +26,44 @@ void FlowSnapshotWriter::resume(int count, std::uintmax_t total, std::vector<Pvd
   if (!wing.empty()) wingPvd_.restore(std::move(wing));
 }
 
-SnapshotBytes FlowSnapshotWriter::write(double time_s, const std::vector<ImageLevel>& levels, const WingSurface* wing) {
-  SnapshotBytes b;
-  const std::string id = fmt::format("{:06d}", count_);
-  if (!levels.empty()) {
-    const std::string name = options_.flowName + "_" + id + ".vthb";
-    b.flow = writeImageLevels((fs::path(dir_) / name).string(), levels, time_s, options_.image);
-    b.collections += flowPvd_.add(time_s, name);
-  }
-  if (wing) {
-    const std::string name = options_.wingName + "_" + id + ".vtp";
-    b.wing = writeWingSurfaceVtp((fs::path(dir_) / name).string(), *wing, time_s);
-    b.collections += wingPvd_.add(time_s, name);
-  }
+std::string FlowSnapshotWriter::fileName(const std::string& stem, const char* extension) const {
+  return fmt::format("{}_{:06d}{}", stem, count_, extension);
+}
+
+void FlowSnapshotWriter::addWing(double time_s, const WingSurface& wing, SnapshotBytes& b) {
+  const std::string name = fileName(options_.wingName, ".vtp");
+  b.wing = writeWingSurfaceVtp((fs::path(dir_) / name).string(), wing, time_s);
+  b.collections += wingPvd_.add(time_s, name);
+}
+
+SnapshotBytes FlowSnapshotWriter::close(const SnapshotBytes& b) {
   ++count_;
   total_ += b.total();
   return b;
 }
 
+SnapshotBytes FlowSnapshotWriter::write(double time_s, const std::vector<ImageLevel>& levels, const WingSurface* wing) {
+  SnapshotBytes b;
+  if (!levels.empty()) {
+    const std::string name = fileName(options_.flowName, ".vthb");
+    b.flow = writeImageLevels((fs::path(dir_) / name).string(), levels, time_s, options_.image);
+    b.collections += flowPvd_.add(time_s, name);
+  }
+  if (wing) addWing(time_s, *wing, b);
+  return close(b);
+}
+
 SnapshotBytes FlowSnapshotWriter::writePieces(double time_s, const ImageLevel* piece, const WingSurface& wing) {
   if (!options_.controller) throw std::logic_error("FlowSnapshotWriter::writePieces needs SnapshotOptions::controller");
   SnapshotBytes b;
-  const std::string id = fmt::format("{:06d}", count_);
-  const std::string flowName = options_.flowName + "_" + id + ".vthb";
   const bool root = options_.controller->GetLocalProcessId() == 0;
   if (piece) {
-    b.flow = writeImageLevelPieces((fs::path(dir_) / flowName).string(), *piece, time_s, options_.controller,
-                                   options_.image);
-    if (root) b.collections += flowPvd_.add(time_s, flowName);
+    const std::string name = fileName(options_.flowName, ".vthb");
+    b.flow = writeImageLevelPieces((fs::path(dir_) / name).string(), *piece, time_s, options_.controller, options_.image);
+    if (root) b.collections += flowPvd_.add(time_s, name);
   }
-  if (root) {
-    const std::string name = options_.wingName + "_" + id + ".vtp";
-    b.wing = writeWingSurfaceVtp((fs::path(dir_) / name).string(), wing, time_s);
-    b.collections += wingPvd_.add(time_s, name);
-  }
-  ++count_;
-  total_ += b.total();
-  return b;
+  if (root) addWing(time_s, wing, b);
+  return close(b);
 }
 
 }  // namespace wingbeat::output

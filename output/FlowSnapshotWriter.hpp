@@ -73,6 +73,13 @@ class FlowSnapshotWriter {
   void resume(int count, std::uintmax_t total, std::vector<PvdSeries::Entry> flow, std::vector<PvdSeries::Entry> wing);
 
  private:
+  /// "<stem>_NNNNNN<extension>" of the next snapshot.
+  std::string fileName(const std::string& stem, const char* extension) const;
+  /// The wing file of the next snapshot and its entry in wing.pvd, counted into b.
+  void addWing(double time_s, const WingSurface& wing, SnapshotBytes& b);
+  /// Counts the snapshot written (number and bytes) and returns b.
+  SnapshotBytes close(const SnapshotBytes& b);
+
   std::string dir_;
   SnapshotOptions options_;
   PvdSeries flowPvd_, wingPvd_;

@@ -24,7 +24,7 @@ def read(d):
     with open(Path(d) / "scaling.csv") as f:
         rows = list(csv.DictReader(f))
     for r in rows:
-        r.setdefault("ranks", "1")  # files written before the ranks scan existed
+        r.setdefault("ranks", "1")  # a scaling.csv without the ranks column: every point on one process
         for k in ("threads", "size", "ranks"):
             r[k] = int(r[k])
         for k in r:
