@@ -86,6 +86,14 @@ class GridHierarchy {
   /// Hooks: afterFinestStep(k) after the k-th finest step (k = 1, 2, ...; coarser levels are
   /// mid-step then); afterCoarseStep(k) after the k-th level-0 step (all levels at one time).
   std::function<void(std::int64_t)> afterFinestStep, afterCoarseStep;
+  /// Hook afterLevelUpdate(l, restriction) after every own step of level l (its new state
+  /// current; restriction = false) and after every restriction into level l (which writes its
+  /// covered cells only; restriction = true): a decomposed hierarchy refreshes level l's overlap
+  /// planes there (src/parallel/mpi/SlabHierarchyFlow.hpp).
+  std::function<void(int, bool)> afterLevelUpdate;
+  /// Replaces level 0's absorbing layer (a decomposed level 0 takes the whole block's, cut to its
+  /// planes).
+  void setSpongeProfile(const SpongeProfile<T, mem_space>& profile) { sponge_ = profile; }
 
   /// One level-0 step = 2^(L-1) finest steps. Does not fence.
   void step() {
@@ -175,18 +183,33 @@ class GridHierarchy {
 
   LevelStats stats(int l) const {
     const Level& v = levels_[l];
-    const LevelBox& lb = spec_.levels[l];
-    LevelStats s;
-    s.level = l;
-    s.tau = v.tau;
-    s.blockCells = v.block.cells();
-    s.activeCells = std::int64_t(lb.n[0]) * lb.n[1] * lb.n[2];
-    s.ownCells = s.activeCells;
-    if (l + 1 < levels()) s.ownCells -= std::int64_t(v.nest.nc[0]) * v.nest.nc[1] * v.nest.nc[2];
+    LevelStats s = countsOf(spec_, l);
     const std::int64_t lists = v.ghost.extent(0) + v.ring.extent(0) + v.walls.extent(0);
     s.bytes = 2 * std::int64_t(v.a.storage.extent(0)) * sizeof(T) + 4 * lists +
               (l == 0 && sponge_.on ? std::int64_t((v.block.nx + v.block.ny + v.block.nz) * sizeof(T)) : 0);
-    s.updatesPerCoarseStep = (std::int64_t(1) << l) * (s.blockCells + std::int64_t(v.ring.extent(0) + v.walls.extent(0)));
+    return s;
+  }
+  /// Level l's cell counts and updates per level-0 step from a checked spec alone (no
+  /// allocation; bytes left 0): what stats(l) reports of a hierarchy built from it.
+  static LevelStats countsOf(const HierarchySpec& spec, int l) {
+    const LevelBox& lb = spec.levels[l];
+    const int pad = l == 0 ? 0 : Nest::ghost, L = int(spec.levels.size());
+    const Box block{lb.n[0] + 2 * pad, lb.n[1] + 2 * pad, lb.n[2] + 2 * pad};
+    LevelStats s;
+    s.level = l;
+    s.tau = tauForLevel(spec.tau0, l);
+    s.blockCells = block.cells();
+    s.activeCells = std::int64_t(lb.n[0]) * lb.n[1] * lb.n[2];
+    s.ownCells = s.activeCells;
+    std::int64_t extra = l == 0 ? std::int64_t(wallCells(block, spec.faces).size()) : 0;
+    if (l + 1 < L) {
+      const LevelBox& cb = spec.levels[l + 1];
+      Nest nest;
+      for (int a = 0; a < 3; ++a) nest.lo[a] = pad + cb.origin[a], nest.nc[a] = cb.n[a] / 2;
+      s.ownCells -= std::int64_t(nest.nc[0]) * nest.nc[1] * nest.nc[2];
+      if (spec.interface == InterfaceScheme::Rohde) extra += std::int64_t(ringCells(block, nest).size());
+    }
+    s.updatesPerCoarseStep = (std::int64_t(1) << l) * (s.blockCells + extra);
     return s;
   }
 
@@ -226,7 +249,10 @@ class GridHierarchy {
   }
   /// Rescaled: covered cells of level l (its current state a) from level l+1's current state.
   /// (Rohde restricts inside coalesceRohde, into the copy the own step then makes current.)
-  void restrict(int l) { restrictRescaled<T>(space_, levels_[l], levels_[l + 1]); }
+  void restrict(int l) {
+    restrictRescaled<T>(space_, levels_[l], levels_[l + 1]);
+    if (afterLevelUpdate) afterLevelUpdate(l, true);
+  }
 
   /// Own step of level l (children already advanced); sub = 0 / 1: first / second of the two
   /// steps per parent step.
@@ -254,6 +280,7 @@ class GridHierarchy {
       if (child && rohde()) coalesceRohde<T, Op>(space_, v, levels_[l + 1]);
     });
     std::swap(v.a, v.b);
+    if (afterLevelUpdate) afterLevelUpdate(l, false);
     if (l == finest()) {
       ++finestSteps_;
       if (afterFinestStep) afterFinestStep(finestSteps_);

@@ -1,9 +1,10 @@
 // Implements: what a nested hierarchy is made of (LevelBox per level, faces and sponge of level
 // 0, collision, tau_0, interface scheme) and the checks a spec must pass before anything is
 // allocated: 1 to 6 levels, even fine extents, every level two parent cells inside its parent
-// (the interface stencils reach that far), level 1 clear of the sponge, and, for the rescaled
-// interface, |tau - 1| >= 0.02 on both sides of every interface (a rate-1 collision erases the
-// non-equilibrium the rescaling carries). Host only, lattice units.
+// (the interface stencils reach that far), level 1 clear of the sponge (which lies along the
+// non-periodic faces only), and, for the rescaled interface, |tau - 1| >= 0.02 on both sides of
+// every interface (a rate-1 collision erases the non-equilibrium the rescaling carries). Host
+// only, lattice units.
 // Test: tests/kernels/test_RefinementLayout.cpp
 #pragma once
 #include <cmath>
@@ -64,8 +65,10 @@ inline void checkLevelBox(const HierarchySpec& spec, int l, int a) {
   const int np = spec.levels[l - 1].n[a];
   if (lb.origin[a] < 2 || lb.origin[a] + lb.n[a] / 2 + 2 > np)
     throw std::invalid_argument(lev + " must lie 2 parent cells inside its parent (axis " + std::to_string(a) + ")");
-  const int s = spec.sponge.cells;
-  if (l == 1 && s > 0 && (lb.origin[a] - 1 < s + 1 || lb.origin[a] + lb.n[a] / 2 + 1 > np - s - 1))
+  // the layer lies along the non-periodic faces only (kernels/boundary/Sponge.hpp)
+  const auto layer = [&](int side) { return spec.faces.kind[2 * a + side] == FaceKind::Periodic ? 0 : spec.sponge.cells; };
+  const int lo = layer(0), hi = layer(1);
+  if (l == 1 && ((lo > 0 && lb.origin[a] - 1 < lo + 1) || (hi > 0 && lb.origin[a] + lb.n[a] / 2 + 1 > np - hi - 1)))
     throw std::invalid_argument("GridHierarchy: level 1 overlaps the sponge layer");
 }
 

@@ -30,15 +30,21 @@ class NestedBodyFlow {
   using field_type = typename Hierarchy::field_type;
 
   /// origin0_m: position of level-0 cell (0,0,0)'s centre; dx0_m, dt0_s: level-0 spacing and step.
+  /// checkInside = false: the bodies may leave the block (a rank's part of a decomposed hierarchy,
+  /// whose caller checks the whole one).
   NestedBodyFlow(const kernels::refinement::HierarchySpec& spec, const Eigen::Vector3d& origin0_m, double dx0_m,
-                    double dt0_s, double rho0_kgm3, std::vector<BodySpec> bodies, const PlateTreatment& plates = {})
+                 double dt0_s, double rho0_kgm3, std::vector<BodySpec> bodies, const PlateTreatment& plates = {},
+                 bool checkInside = true)
       : h_(spec), origin0_(origin0_m), dx0_(dx0_m), dt0_(dt0_s),
-        coupling_(finestFrame(h_, origin0_m, dx0_m, dt0_s), std::array<bool, 3>{false, false, false}, rho0_kgm3,
-                  inside(h_, finestFrame(h_, origin0_m, dx0_m, dt0_s), std::move(bodies)), h_.space(), plates) {}
+        coupling_(finestFrame(spec, origin0_m, dx0_m, dt0_s), std::array<bool, 3>{false, false, false}, rho0_kgm3,
+                  checkInside ? inside(spec, origin0_m, dx0_m, dt0_s, std::move(bodies)) : std::move(bodies),
+                  h_.space(), plates) {}
   NestedBodyFlow(const NestedBodyFlow&) = delete;
   NestedBodyFlow& operator=(const NestedBodyFlow&) = delete;
 
   Hierarchy& hierarchy() { return h_; }
+  const Hierarchy& hierarchy() const { return h_; }
+  MovingBodies<T, ExecSpace>& bodies() { return coupling_; }
   const geometry::LatticeFrame& finestFrame() const { return coupling_.frame(); }
   const std::vector<BodyLoadsSI>& loads() const { return coupling_.loads(); }
   int linkCount() const { return coupling_.linkCount(); }
@@ -83,21 +89,12 @@ class NestedBodyFlow {
   /// True when every level is at the same time (between level-0 steps).
   bool levelsAligned() const { return h_.finestSteps() % (std::int64_t(1) << h_.finest()) == 0; }
 
- private:
-  static geometry::LatticeFrame finestFrame(const Hierarchy& h, const Eigen::Vector3d& o, double dx0, double dt0) {
-    const int L = h.finest();
-    geometry::LatticeFrame f;
-    f.box = h.block(L);
-    double c[3];
-    h.cellCentre(L, 0, 0, 0, c);
-    for (int d = 0; d < 3; ++d) f.origin_m[d] = o[d] + dx0 * c[d];
-    f.dx_m = std::ldexp(dx0, -L);
-    f.dt_s = std::ldexp(dt0, -L);
-    return f;
-  }
-
-  static std::vector<BodySpec> inside(const Hierarchy& h, const geometry::LatticeFrame& f, std::vector<BodySpec> bodies) {
-    const int lo = h.pad(h.finest());
+  /// The bodies, each inside the finest level's active region with its link band at t = 0;
+  /// else std::invalid_argument.
+  static std::vector<BodySpec> inside(const kernels::refinement::HierarchySpec& spec, const Eigen::Vector3d& o,
+                                      double dx0, double dt0, std::vector<BodySpec> bodies) {
+    const auto f = finestFrame(spec, o, dx0, dt0);
+    const int lo = spec.levels.size() > 1 ? kernels::refinement::Nest::ghost : 0;
     for (const auto& b : bodies) {
       const auto band = b.shape.band(b.motion(0.0).pose, f);
       const int hi[3] = {f.box.nx - lo, f.box.ny - lo, f.box.nz - lo};
@@ -107,6 +104,25 @@ class NestedBodyFlow {
                                       std::to_string(d) + "); enlarge the finest box");
     }
     return bodies;
+  }
+
+ private:
+  /// The finest level's frame from the spec alone (its block cell (0, 0, 0) centred as
+  /// GridHierarchy::cellCentre places it).
+  static geometry::LatticeFrame finestFrame(const kernels::refinement::HierarchySpec& spec, const Eigen::Vector3d& o,
+                                            double dx0, double dt0) {
+    const int L = int(spec.levels.size()) - 1, pad = L > 0 ? kernels::refinement::Nest::ghost : 0;
+    const auto& n = spec.levels[L].n;
+    geometry::LatticeFrame f;
+    f.box = kernels::Box{n[0] + 2 * pad, n[1] + 2 * pad, n[2] + 2 * pad};
+    for (int d = 0; d < 3; ++d) {
+      double origin = 0;
+      for (int l = 1; l <= L; ++l) origin = origin + std::ldexp(double(spec.levels[l].origin[d]), -(l - 1));
+      f.origin_m[d] = o[d] + dx0 * (origin + std::ldexp(0 - pad + 0.5, -L) - 0.5);
+    }
+    f.dx_m = std::ldexp(dx0, -L);
+    f.dt_s = std::ldexp(dt0, -L);
+    return f;
   }
 
   Hierarchy h_;

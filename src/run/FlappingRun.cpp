@@ -43,11 +43,13 @@
 #include "src/run/StopSignal.hpp"
 #include "src/run/RankedRun.hpp"
 #include "src/parallel/Ranks.hpp"
+#include "src/parallel/HierarchySlices.hpp"
 #include "src/parallel/SlabSplit.hpp"
 #include "src/parallel/VtkRanks.hpp"
 #if defined(WINGBEAT_HAVE_MPI)
 #include <mpi.h>
 #include "src/parallel/mpi/SlabBodyFlow.hpp"
+#include "src/parallel/mpi/SlabHierarchyFlow.hpp"
 #endif
 
 namespace wingbeat {
@@ -243,7 +245,7 @@ Plan planRun(const FlappingCase& c, const RunOptions& opt) {
                                   opt.outDir));
     p.dir = opt.restartDir;
   }
-  refuseOnSeveralRanks(c, p.uniform ? p.uniform->frame.box.nz : 0);
+  refuseOnSeveralRanks(c, p.uniform ? p.uniform->frame.box.nz : 0, p.nested ? &p.nested->spec : nullptr);
   p.vtkDir = p.dir / "vtk";
   p.dir = rankDirectory(p.dir);
   return p;
@@ -332,9 +334,10 @@ output::WingSurface wingSurfaceAt(const geometry::Planform& planform, const coup
 PlateTreatment plateTreatment(const FlappingCase& c) { return {c.plateEdgeBlend_cells, c.sweptSpreadSteps}; }
 
 #if defined(WINGBEAT_HAVE_MPI)
-/// The rank's divergence scan, combined over the ranks: the hit of the lowest rank that has one
-/// (its cell index in global planes), on every rank. Collective.
-std::optional<DivergenceHit> agreedHit(std::optional<DivergenceHit> hit, int zOffset) {
+/// The rank's divergence scan, combined over the ranks: the hit of the lowest rank that has one,
+/// on every rank; zOffset(level) moves its cell index to the whole block's planes. Collective.
+template <class Offset>
+std::optional<DivergenceHit> agreedHit(std::optional<DivergenceHit> hit, const Offset& zOffset) {
   struct {
     double found;
     int rank;
@@ -342,7 +345,7 @@ std::optional<DivergenceHit> agreedHit(std::optional<DivergenceHit> hit, int zOf
   MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, MPI_COMM_WORLD);
   if (out.found == 0) return std::nullopt;
   DivergenceHit h = hit ? *hit : DivergenceHit{};
-  h.cell[2] += zOffset;
+  if (hit) h.cell[2] += zOffset(h.level);
   MPI_Bcast(&h, int(sizeof h), MPI_BYTE, out.rank, MPI_COMM_WORLD);
   return h;
 }
@@ -362,7 +365,8 @@ void setupSlabs(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWri
   f.divergence = [b, o = g.rotationPoint_m, tau = g.units.tau(), lim = c.maxLatticeSpeed] {
     auto& flow = b->flow();
     flow.refreshGhosts();  // the ghosts hold a wrapped update until the next exchange
-    return agreedHit(scanUniformLattice<TT>(flow.lattice(), flow.frame(), o, tau, lim), flow.placement().offset());
+    return agreedHit(scanUniformLattice<TT>(flow.lattice(), flow.frame(), o, tau, lim),
+                     [z = flow.placement().offset()](int) { return z; });
   };
   if (vtk)
     f.snapshot = [b, g, vtk, &p](double t, const coupling::WingState& st) {
@@ -399,12 +403,18 @@ void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotW
     };
 }
 
-/// Several ranks: the z slabs of the uniform grid, in the grid's JSON and on the terminal.
+/// Several ranks: the z slabs of the uniform grid or of level 0 of the nested grids (planes and
+/// shares of the cost), in the grid's JSON and on the terminal.
 void addSlabs(const FlappingCase& c, const Plan& p, nlohmann::json& grid, bool quiet) {
   if (parallel::worldSize() == 1) return;
-  const auto& b = p.uniform->frame.box;
-  const auto slabs = parallel::costBalancedSlabs(parallel::uniformPlaneCost(b.nz, b.nx, b.ny), parallel::worldSize(),
-                                                 slabGranule(c));
+  std::vector<double> cost;
+  if (p.uniform) {
+    const auto& b = p.uniform->frame.box;
+    cost = parallel::uniformPlaneCost(b.nz, b.nx, b.ny);
+  } else {
+    cost = parallel::nestedPlaneCost(p.nested->spec);
+  }
+  const auto slabs = parallel::costBalancedSlabs(cost, parallel::worldSize(), slabGranule(c));
   grid["ranks"] = parallel::worldSize();
   for (const auto& s : slabs) grid["slab_planes"].push_back(s.planes);
   if (!quiet) fmt::print("{} ranks, z slabs:\n{}", parallel::worldSize(), parallel::describeSlabs(slabs));
@@ -421,8 +431,57 @@ Flow buildUniformFlow(const FlappingCase& c, Plan& p, output::FlowSnapshotWriter
   return f;
 }
 
+/// The levels of the whole hierarchy in the grid's JSON (counts from the spec, bytes summed over
+/// the ranks' hierarchies) and the cell updates per finest step.
+template <class H>
+void addNestedLevels(const H& local, const kernels::refinement::HierarchySpec& whole, double dx0_m, Flow& f) {
+  nlohmann::json perLevel = nlohmann::json::array();
+  double updatesPerCoarse = 0, bytes = 0;
+  for (int l = 0; l < local.levels(); ++l) {
+    auto st = H::countsOf(whole, l);
+    st.bytes = std::int64_t(parallel::sumOverRanks(double(local.stats(l).bytes)));
+    const auto& n = whole.levels[std::size_t(l)].n;
+    perLevel.push_back({{"level", l}, {"cells", {n[0], n[1], n[2]}}, {"block_cells", st.blockCells},
+                        {"own_cells", st.ownCells}, {"bytes", st.bytes}, {"updates_per_coarse_step", st.updatesPerCoarseStep},
+                        {"dx_m", std::ldexp(dx0_m, -l)}, {"tau", st.tau}});
+    updatesPerCoarse += double(st.updatesPerCoarseStep);
+    bytes += double(st.bytes);
+  }
+  f.cells = updatesPerCoarse / std::ldexp(1.0, local.levels() - 1);  // cell updates per finest step
+  f.grid = {{"per_level", perLevel}, {"bytes", bytes}, {"cell_updates_per_finest_step", f.cells}};
+}
+
+#if defined(WINGBEAT_HAVE_MPI)
+/// Nested grids split into z slabs of every level over the ranks
+/// (src/parallel/mpi/SlabHierarchyFlow.hpp); no flow snapshots (refused in planRun).
+template <class TT>
+void setupNestedSlabs(const FlappingCase& c, Plan& p, Flow& f) {
+  using FlowT = parallel::SlabHierarchyFlow<TT>;
+  const auto& g = *p.nested;
+  auto b = std::make_shared<LbmWingBackend<TT, FlowT>>(p.planform, g.rotationPoint_m, [&](BodySpec wing) {
+    return std::make_unique<FlowT>(MPI_COMM_WORLD, g.spec, g.origin0_m, g.dx0_m, g.dt0_s, c.density_kgm3,
+                                   std::vector<BodySpec>{wing}, plateTreatment(c));
+  });
+  bindLbmBackend(f, b);
+  f.divergence = [b, dx0 = g.dx0_m, o = g.rotationPoint_m, lim = c.maxLatticeSpeed] {
+    auto& flow = b->flow();
+    return agreedHit(scanHierarchy<TT>(flow.hierarchy(), flow.localOrigin0_m(), dx0, o, lim),
+                     [&flow](int l) { return flow.blockOffsetZ(l); });
+  };
+  f.agreeOnStop = agreedStopSignal;
+  f.rankReport = [b](long steps) {
+    return nlohmann::json{
+        {"halo_bytes_sent_per_step", steps > 0 ? double(b->flow().haloBytesSent()) / double(steps) : 0.0}};
+  };
+  addNestedLevels(b->flow().hierarchy(), g.spec, g.dx0_m, f);
+}
+#endif
+
 template <class TT>
 void setupNested(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWriter* vtk) {
+#if defined(WINGBEAT_HAVE_MPI)
+  if (parallel::worldSize() > 1) return setupNestedSlabs<TT>(c, p, f);
+#endif
   using FlowT = NestedBodyFlow<TT>;
   const auto& g = *p.nested;
   auto b = std::make_shared<LbmWingBackend<TT, FlowT>>(p.planform, g.rotationPoint_m, [&](BodySpec wing) {
@@ -446,20 +505,7 @@ void setupNested(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWr
     // all levels at one time only between level-0 steps: a due snapshot waits for that
     f.snapshotReady = [b] { return b->flow().levelsAligned(); };
   }
-  auto& h = b->flow().hierarchy();
-  nlohmann::json perLevel = nlohmann::json::array();
-  double updatesPerCoarse = 0, bytes = 0;
-  for (int l = 0; l < h.levels(); ++l) {
-    const auto st = h.stats(l);
-    const auto& n = h.levelBox(l).n;
-    perLevel.push_back({{"level", l}, {"cells", {n[0], n[1], n[2]}}, {"block_cells", st.blockCells},
-                        {"own_cells", st.ownCells}, {"bytes", st.bytes}, {"updates_per_coarse_step", st.updatesPerCoarseStep},
-                        {"dx_m", std::ldexp(g.dx0_m, -l)}, {"tau", st.tau}});
-    updatesPerCoarse += double(st.updatesPerCoarseStep);
-    bytes += double(st.bytes);
-  }
-  f.cells = updatesPerCoarse / std::ldexp(1.0, c.levels - 1);  // cell updates per finest step
-  f.grid = {{"per_level", perLevel}, {"bytes", bytes}, {"cell_updates_per_finest_step", f.cells}};
+  addNestedLevels(b->flow().hierarchy(), g.spec, g.dx0_m, f);
 }
 
 void nestedGridJson(const FlappingCase& c, const Plan& p, nlohmann::json& j) {
@@ -505,6 +551,7 @@ Flow buildNestedFlow(const FlappingCase& c, Plan& p, output::FlowSnapshotWriter*
   else setupNested<float>(c, p, f, vtk);
   nestedGridJson(c, p, f.grid);
   if (!quiet) printNestedGrid(c, p, f.grid);
+  addSlabs(c, p, f.grid, quiet);
   return f;
 }
 

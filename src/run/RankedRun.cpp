@@ -4,6 +4,7 @@
 #include <exception>
 #include "src/case/CaseReader.hpp"
 #include "kernels/lattice/PhaseTimer.hpp"
+#include "src/parallel/HierarchySlices.hpp"
 #include "src/parallel/Ranks.hpp"
 
 namespace wingbeat {
@@ -13,19 +14,36 @@ int slabGranule(const FlappingCase& c) {
   return snapshots ? c.vtkStride : 1;
 }
 
-void refuseOnSeveralRanks(const FlappingCase& c, int zPlanes) {
+namespace {
+
+/// Nested grids on several ranks: the hierarchy must split (src/parallel/HierarchySlices.hpp),
+/// and its flow snapshots are not written in pieces yet.
+template <class Refuse>
+void refuseNestedSplit(const FlappingCase& c, const kernels::refinement::HierarchySpec& spec, const Refuse& refuse) {
+  if (c.vtkEveryPeriods > 0 || !c.vtkPhases.empty())
+    refuse("flow snapshots of nested grids are not written in pieces yet; set output.vtk_every_periods = 0 and "
+           "drop output.vtk_phases, or run on one rank");
+  try {
+    (void)parallel::sliceHierarchy(spec, parallel::costBalancedSlabs(parallel::nestedPlaneCost(spec),
+                                                                     parallel::worldSize()));
+  } catch (const std::invalid_argument& e) {
+    refuse(fmt::format("the nested grids cannot be split: {}", e.what()));
+  }
+}
+
+}  // namespace
+
+void refuseOnSeveralRanks(const FlappingCase& c, int zPlanes, const kernels::refinement::HierarchySpec* nested) {
   const int n = parallel::worldSize();
   if (n == 1) return;
   const auto refuse = [&](const std::string& why) {
     throw CaseError(fmt::format("{}: {} ranks: {}", c.sourcePath, n, why));
   };
   if (c.backend != Backend::Lbm) refuse("the quasi-steady backend runs on one process; start it without mpirun");
-  if (c.levels > 1)
-    refuse("nested grids (lbm.levels > 1) are not decomposed over ranks yet; run them on one rank, or set "
-           "lbm.levels = 1");
   if (c.checkpointEveryMinutes > 0)
     refuse("output.checkpoint_every_minutes would checkpoint the ranks at different steps; use "
            "output.checkpoint_every_periods");
+  if (nested) return refuseNestedSplit(c, *nested, refuse);
   const int granule = slabGranule(c), groups = (zPlanes + granule - 1) / granule;
   if (zPlanes < n)
     refuse(fmt::format("the grid has {} planes along z and each rank needs at least one; use at most {} ranks",

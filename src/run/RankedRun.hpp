@@ -1,9 +1,12 @@
 // Implements: what a flapping run (src/run/FlappingRun.cpp) does differently when an MPI
 // launcher starts it on several ranks (src/parallel/Ranks.hpp). The uniform grid is split into
-// z slabs (src/parallel/mpi/SlabBodyFlow.hpp); every rank marches the same coupled steps.
-//  - Refused before anything is written: the quasi-steady backend, nested grids, wall-clock
-//    checkpoints (ranks would checkpoint at different steps), more ranks than z planes (or
-//    than groups of output.vtk_stride planes when flow snapshots are written).
+// z slabs (src/parallel/mpi/SlabBodyFlow.hpp), nested grids into z slabs of every level with
+// overlaps (src/parallel/mpi/SlabHierarchyFlow.hpp); every rank marches the same coupled steps.
+//  - Refused before anything is written: the quasi-steady backend, wall-clock checkpoints
+//    (ranks would checkpoint at different steps), more ranks than z planes (or than groups of
+//    output.vtk_stride planes when flow snapshots are written), nested grids that the ranks
+//    cannot split (slabs thinner than the overlaps, a rank without a level) and their flow
+//    snapshots (not written in pieces yet).
 //  - Rank 0 writes the run folder's outputs as one process would; rank r > 0 keeps only its
 //    checkpoints, in OUT/ranks/<r>/ (written at the same steps on every rank), and its piece of
 //    each flow snapshot in OUT/vtk/ (output/VtkImageLevels.hpp, writeImageLevelPieces).
@@ -15,6 +18,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include "kernels/refinement/HierarchySpec.hpp"
 #include "src/case/FlappingCase.hpp"
 
 namespace wingbeat {
@@ -24,8 +28,9 @@ namespace wingbeat {
 int slabGranule(const FlappingCase& c);
 
 /// Throws CaseError for what a run on several ranks cannot do (nothing with one rank).
-/// zPlanes: planes of the uniform grid along z (0: no uniform grid).
-void refuseOnSeveralRanks(const FlappingCase& c, int zPlanes);
+/// zPlanes: planes of the uniform grid along z (0: no uniform grid); nested: the hierarchy of
+/// nested grids (null: none), which must split over the ranks (src/parallel/HierarchySlices.hpp).
+void refuseOnSeveralRanks(const FlappingCase& c, int zPlanes, const kernels::refinement::HierarchySpec* nested);
 
 /// The folder of this rank's files: `dir` itself on rank 0, dir/ranks/<rank> otherwise.
 std::filesystem::path rankDirectory(const std::filesystem::path& dir);

@@ -31,6 +31,14 @@ wingbeat_mpi_test(mpi.TaylorGreenTwoRanksBitIdentical 2 ${_tg} --nz 9)
 wingbeat_mpi_test(mpi.TaylorGreenThreeRanksUnevenBitIdentical 3 ${_tg} --nz 8)
 wingbeat_mpi_test(mpi.TaylorGreenThinSlabsBitIdentical 3 ${_tg} --nz 4 --precision double --collision bgk)
 wingbeat_mpi_test(mpi.TooManyRanksRefused 3 taylor-green --nx 8 --ny 8 --nz 2)
+# Nested grids in z slabs with overlaps (src/parallel/mpi/SlabHierarchyFlow.hpp): every owned
+# population of every level bit-identical to the whole hierarchy on one process, the
+# interfaces crossing the cuts (src/parallel/mpi/MpiNestedCheck.hpp); 3 levels on 2 ranks
+# (12 + 12 level-0 planes), 3 levels on 3 ranks (10 + 4 + 10: the middle slab as thin as the
+# level-0 overlap allows), 2 levels on 3 ranks in double.
+wingbeat_mpi_test(mpi.NestedTwoRanksBitIdentical 2 nested --levels 3 --steps 3)
+wingbeat_mpi_test(mpi.NestedThreeRanksThinSlabBitIdentical 3 nested --levels 3 --steps 3)
+wingbeat_mpi_test(mpi.NestedThreeRanksTwoLevelsDoubleBitIdentical 3 nested --levels 2 --steps 3 --precision double)
 set_tests_properties(mpi.TooManyRanksRefused PROPERTIES PASS_REGULAR_EXPRESSION "error: 3 ranks for a block of 2 planes.*at most 2 ranks")
 
 # `mpirun -np N wingbeat run` (src/parallel/mpi/SlabBodyFlow.hpp, src/run/RankedRun.hpp): the
@@ -38,19 +46,23 @@ set_tests_properties(mpi.TooManyRanksRefused PROPERTIES PASS_REGULAR_EXPRESSION 
 # (an uneven split of the box's planes), against one process; the 2-rank run is also continued
 # from its per-rank checkpoints; both write flow snapshots in one piece per rank (stride 1 on 2
 # ranks; stride 2 on 3 ranks, the slabs cut on whole output cells: 4 + 2 + 4 planes), compared
-# with the single-process snapshots (compare_ranks.py states the criteria). A nested case on two
-# ranks is refused with exit 2 before anything is written.
-function(wingbeat_mpi_run_test name np)
+# with the single-process snapshots (compare_ranks.py states the criteria). The two-level
+# variant tiny_nested.toml on 2 ranks (and continued from its checkpoints) and on 3 ranks
+# (9 + 4 + 9 level-0 planes): the wing and the finer level cross the cuts. On 4 ranks its slabs
+# are thinner than the level-0 overlap: refused with exit 2 before anything is written.
+function(wingbeat_mpi_run_test name np case)
   add_test(NAME ${name}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.py $<TARGET_FILE:wingbeat>
                    ${MPIEXEC_EXECUTABLE} "${_wb_mpi_flags_text}" ${np}
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tiny_flapping.toml ${CMAKE_CURRENT_BINARY_DIR}/${name} ${ARGN})
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${case} ${CMAKE_CURRENT_BINARY_DIR}/${name} ${ARGN})
   set_tests_properties(${name} PROPERTIES LABELS mpi TIMEOUT 300
                        ENVIRONMENT "OMP_NUM_THREADS=1;OMP_PROC_BIND=false;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 endfunction()
 string(REPLACE ";" " " _wb_mpi_flags_text "${_wb_mpi_flags}")
-wingbeat_mpi_run_test(mpi.FlappingTwoRanksMatchOneProcessAndRestart 2 --restart --vtk-stride 1)
-wingbeat_mpi_run_test(mpi.FlappingThreeRanksUnevenMatchOneProcess 3 --vtk-stride 2)
+wingbeat_mpi_run_test(mpi.FlappingTwoRanksMatchOneProcessAndRestart 2 tiny_flapping.toml --restart --vtk-stride 1)
+wingbeat_mpi_run_test(mpi.FlappingThreeRanksUnevenMatchOneProcess 3 tiny_flapping.toml --vtk-stride 2)
+wingbeat_mpi_run_test(mpi.FlappingNestedTwoRanksMatchOneProcessAndRestart 2 tiny_nested.toml --restart)
+wingbeat_mpi_run_test(mpi.FlappingNestedThreeRanksMatchOneProcess 3 tiny_nested.toml)
 
 # `wingbeat bench --scaling --ranks 1,2` (src/bench/ScalingBench.hpp): the tiny case on 1 and 2
 # ranks through mpirun with the flags above; the CSV's ranks rows carry the halo bytes and the
@@ -62,9 +74,9 @@ add_test(NAME mpi.BenchScalingRanksByThreads
 set_tests_properties(mpi.BenchScalingRanksByThreads PROPERTIES LABELS mpi TIMEOUT 300
                      ENVIRONMENT "OMP_PROC_BIND=false;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 
-add_test(NAME mpi.NestedRunOnTwoRanksRefused
-         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 ${_wb_mpi_flags} $<TARGET_FILE:wingbeat> --threads 1
+add_test(NAME mpi.NestedSlabsThinnerThanTheOverlapRefused
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 ${_wb_mpi_flags} $<TARGET_FILE:wingbeat> --threads 1
                  run ${CMAKE_CURRENT_SOURCE_DIR}/tiny_nested.toml --out ${CMAKE_CURRENT_BINARY_DIR}/nested_refused)
-set_tests_properties(mpi.NestedRunOnTwoRanksRefused PROPERTIES LABELS mpi TIMEOUT 60
-                     PASS_REGULAR_EXPRESSION "2 ranks: nested grids \\(lbm.levels > 1\\) are not decomposed"
+set_tests_properties(mpi.NestedSlabsThinnerThanTheOverlapRefused PROPERTIES LABELS mpi TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "4 ranks: the nested grids cannot be split: .*at least 4 level-0 planes"
                      ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")

@@ -32,7 +32,7 @@ TEST(Ranks, OneRankKeepsTheRunFolderAndRefusesNothing) {
   FlappingCase c;
   c.levels = 3;
   c.checkpointEveryMinutes = 5;
-  EXPECT_NO_THROW(refuseOnSeveralRanks(c, 1));
+  EXPECT_NO_THROW(refuseOnSeveralRanks(c, 1, nullptr));
 }
 
 TEST(Ranks, OpenOnRootFirstPassesTheFailureOn) {

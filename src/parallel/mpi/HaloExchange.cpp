@@ -19,10 +19,20 @@ void check(int rc, const char* what) {
 
 void HaloExchange::begin(const void* toLower, const void* toUpper, void* fromLower, void* fromUpper, int count,
                          MPI_Datatype type) {
-  check(MPI_Irecv(fromLower, count, type, lower_, kTagUp, comm_, &req_[0]), "MPI_Irecv from the lower slab");
-  check(MPI_Irecv(fromUpper, count, type, upper_, kTagDown, comm_, &req_[1]), "MPI_Irecv from the upper slab");
-  check(MPI_Isend(toUpper, count, type, upper_, kTagUp, comm_, &req_[2]), "MPI_Isend to the upper slab");
-  check(MPI_Isend(toLower, count, type, lower_, kTagDown, comm_, &req_[3]), "MPI_Isend to the lower slab");
+  begin(toLower, count, toUpper, count, fromLower, count, fromUpper, count, type);
+}
+
+void HaloExchange::begin(const void* toLower, int nToLower, const void* toUpper, int nToUpper, void* fromLower,
+                         int nFromLower, void* fromUpper, int nFromUpper, MPI_Datatype type) {
+  req_.fill(MPI_REQUEST_NULL);
+  if (nFromLower > 0)
+    check(MPI_Irecv(fromLower, nFromLower, type, lower_, kTagUp, comm_, &req_[0]), "MPI_Irecv from the lower slab");
+  if (nFromUpper > 0)
+    check(MPI_Irecv(fromUpper, nFromUpper, type, upper_, kTagDown, comm_, &req_[1]), "MPI_Irecv from the upper slab");
+  if (nToUpper > 0)
+    check(MPI_Isend(toUpper, nToUpper, type, upper_, kTagUp, comm_, &req_[2]), "MPI_Isend to the upper slab");
+  if (nToLower > 0)
+    check(MPI_Isend(toLower, nToLower, type, lower_, kTagDown, comm_, &req_[3]), "MPI_Isend to the lower slab");
 }
 
 void HaloExchange::progress() {

@@ -27,6 +27,10 @@ class HaloExchange {
   /// values each. The buffers must stay untouched until finish().
   void begin(const void* toLower, const void* toUpper, void* fromLower, void* fromUpper, int count,
              MPI_Datatype type);
+  /// The same with a count per buffer (overlaps of different depth on the two sides; a count of
+  /// 0 posts nothing for that buffer).
+  void begin(const void* toLower, int nToLower, const void* toUpper, int nToUpper, void* fromLower, int nFromLower,
+             void* fromUpper, int nFromUpper, MPI_Datatype type);
   /// Lets MPI progress the transfers (MPI_Testall) without waiting.
   void progress();
   /// Waits for the four transfers; throws std::runtime_error on an MPI error.

@@ -41,6 +41,7 @@
 #include "src/flow/UniformBodyFlow.hpp"
 #include "src/parallel/SlabPiece.hpp"
 #include "src/parallel/SlabSplit.hpp"
+#include "src/parallel/SpongeSlab.hpp"
 #include "src/parallel/mpi/HaloExchange.hpp"
 
 namespace wingbeat::parallel {
@@ -119,15 +120,7 @@ class SlabBodyFlow {
 
   /// The global absorbing layer, cut to this rank's planes.
   void setSponge(const kernels::SpongeSpec& spec) {
-    auto global = kernels::makeSpongeProfile<T, Mem>(global_.box, globalFaces_, spec);
-    auto z = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, global.axis[2]);
-    Kokkos::View<T*, Mem> local("wingbeat::spongeSigmaZ", place_.localPlanes());
-    auto h = Kokkos::create_mirror_view(local);
-    const int nz = global_.box.nz;
-    for (int q = 0; q < place_.localPlanes(); ++q) h(q) = z(((q + place_.offset()) % nz + nz) % nz);
-    Kokkos::deep_copy(local, h);
-    global.axis[2] = local;
-    local_.setSpongeProfile(global);
+    local_.setSpongeProfile(spongeOfPlanes<T, Mem>(global_.box, globalFaces_, spec, place_.offset(), place_.localPlanes()));
   }
 
   void initialiseUniform(const Eigen::Vector3d& u_mps) { local_.initialiseUniform(u_mps); }

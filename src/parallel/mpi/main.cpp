@@ -1,10 +1,13 @@
 // wingbeat_mpi: the MPI-decomposed lattice (src/parallel/mpi/), run under mpirun.
 //   mpirun -np P wingbeat_mpi [--threads T] taylor-green [--n N | --nx --ny --nz] [--steps S]
 //          [--precision float|double] [--collision cumulant|bgk] [--verify] [--json FILE]
+//   mpirun -np P wingbeat_mpi nested [--levels 2|3] [--steps S] [--nz N] [--precision float|double]
 //   wingbeat_mpi projection --rank-mlups R [--bandwidth GBs] [--latency us] [--strong N]...
 //          [--weak N] [--csv FILE]
 // verify: gathered populations vs one process, exit 1 unless bit-identical; otherwise a bench
-// (MLUPS, halo bytes and exchange time per step). projection: the scaling model of
+// (MLUPS, halo bytes and exchange time per step). nested: a nested hierarchy split over the
+// ranks against the whole one (src/parallel/mpi/MpiNestedCheck.hpp), exit 1 unless every owned
+// population of every level is bit-identical and each was compared once. projection: the scaling model of
 // src/parallel/ScalingProjection.hpp (strong: N^3 boxes, weak: N^3 per rank; 1..64 ranks, slab
 // and block), a table labelled as a projection. Output from rank 0 only. Exit 2 for bad
 // input (also more ranks than z planes), on every rank.
@@ -19,6 +22,7 @@
 #include <stdexcept>
 #include <vector>
 #include "src/parallel/ScalingProjection.hpp"
+#include "src/parallel/mpi/MpiNestedCheck.hpp"
 #include "src/parallel/mpi/MpiTaylorGreen.hpp"
 
 namespace {
@@ -39,6 +43,26 @@ int runTaylorGreen(const wingbeat::parallel::MpiTaylorGreenOptions& o, const std
   std::cout << wingbeat::parallel::reportText(o, r) << std::flush;
   if (!json.empty()) writeJson(json, o, r);
   return r.verified && r.mismatches != 0 ? 1 : 0;
+}
+
+/// `nested`: Kokkos up, the check, its report on rank 0; exit 0 / 1 (a mismatch) / 2 (refused).
+int runNested(const wingbeat::parallel::MpiNestedOptions& o, int threads, int rank) {
+  setenv("OMP_PROC_BIND", "false", 0);
+  Kokkos::InitArguments args;
+  args.num_threads = threads;
+  Kokkos::initialize(args);
+  int rc = 0;
+  try {
+    const auto r = wingbeat::parallel::runMpiNestedCheck(MPI_COMM_WORLD, o);
+    if (rank == 0) std::cout << wingbeat::parallel::reportText(o, r) << std::flush;
+    rc = r.mismatches == 0 && r.compared == r.expected ? 0 : 1;
+  } catch (const std::invalid_argument& e) {
+    if (rank == 0) std::cerr << "error: " << e.what() << "\n";
+    rc = 2;
+  }
+  Kokkos::finalize();
+  MPI_Finalize();
+  return rc;
 }
 
 struct ProjectionOptions {
@@ -99,6 +123,12 @@ int main(int argc, char** argv) {
   tg->add_option("--collision", o.collision)->check(CLI::IsMember({"cumulant", "bgk"}));
   tg->add_flag("--verify", o.verify, "compare with one process, bit for bit");
   tg->add_option("--json", json, "also write the result as JSON (rank 0)");
+  auto* nested = app.add_subcommand("nested", "nested hierarchy in z slabs against the whole one, bit for bit");
+  wingbeat::parallel::MpiNestedOptions no;
+  nested->add_option("--levels", no.levels, "refinement levels")->check(CLI::Range(2, 3));
+  nested->add_option("--steps", no.steps, "level-0 steps")->check(CLI::Range(0, 1000));
+  nested->add_option("--nz", no.nz, "level-0 planes along z, the split axis")->check(CLI::Range(12, 512));
+  nested->add_option("--precision", no.precision)->check(CLI::IsMember({"float", "double"}));
   auto* proj = app.add_subcommand("projection", "PROJECTED strong/weak scaling from a measured rank rate (a model)");
   ProjectionOptions po;
   addProjectionOptions(*proj, po);
@@ -114,6 +144,7 @@ int main(int argc, char** argv) {
     MPI_Finalize();
     return rc;
   }
+  if (*nested) return runNested(no, threads, rank);
   if (n > 0) o.nx = o.ny = o.nz = n;
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);

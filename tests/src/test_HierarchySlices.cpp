@@ -1,0 +1,150 @@
+// Tests: src/parallel/HierarchySlices — on every level the owned ranges of the ranks tile the
+// level in order, each overlap is the neighbour's owned planes (what one rank sends is what the
+// other receives), each local range is its owned range widened by the overlap widths of the
+// header (4, 4, 2 for three levels) and clipped to the level; every local spec passes the
+// hierarchy's own checks with its cut faces periodic; the plane costs add up to the hierarchy's
+// cell updates per level-0 step; one rank gets the whole spec; periodic z faces, the Rohde
+// interface, a slab thinner than the level-0 overlap and a rank without a finer level are
+// refused with the reason named. The bit-for-bit check of the split itself runs under mpirun
+// (wingbeat_mpi nested, tests/parallel).
+#include <gtest/gtest.h>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include "kernels/refinement/HierarchySpec.hpp"
+#include "src/parallel/HierarchySlices.hpp"
+
+using namespace wingbeat;
+using namespace wingbeat::parallel;
+using kernels::refinement::HierarchySpec;
+
+namespace {
+
+/// Three levels in a walled 12 x 12 x nz box, each finer level 4 parent cells inside on z.
+HierarchySpec threeLevels(int nz = 24) {
+  HierarchySpec s;
+  s.levels.resize(3);
+  s.levels[0].n[0] = s.levels[0].n[1] = 12;
+  s.levels[0].n[2] = nz;
+  for (int l = 1; l < 3; ++l) {
+    const auto& p = s.levels[l - 1];
+    auto& b = s.levels[l];
+    for (int a = 0; a < 2; ++a) b.origin[a] = 3, b.n[a] = 2 * (p.n[a] - 6);
+    b.origin[2] = 4;
+    b.n[2] = 2 * (p.n[2] - 8);
+  }
+  for (auto& k : s.faces.kind) k = kernels::FaceKind::Wall;
+  s.tau0 = 0.8;
+  return s;
+}
+
+std::vector<HierarchySlice> split(const HierarchySpec& s, int ranks) {
+  return sliceHierarchy(s, costBalancedSlabs(nestedPlaneCost(s), ranks));
+}
+
+std::string refusal(const HierarchySpec& s, const std::vector<Slab>& slabs) {
+  try {
+    (void)sliceHierarchy(s, slabs);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(HierarchySlices, OwnedRangesTileEveryLevelAndOverlapsMatchTheNeighbours) {
+  const auto spec = threeLevels();
+  for (int ranks : {2, 3}) {
+    const auto all = split(spec, ranks);
+    ASSERT_EQ(int(all.size()), ranks);
+    for (int l = 0; l < 3; ++l) {
+      const int n = spec.levels[l].n[2], o = overlapPlanes(l, 2);
+      int next = 0;
+      for (int r = 0; r < ranks; ++r) {
+        const auto& v = all[r].levels[l];
+        EXPECT_EQ(v.ownLo, next) << "level " << l << " rank " << r;
+        next = v.ownHi;
+        EXPECT_EQ(v.lo, r == 0 ? 0 : std::max(0, v.ownLo - o));
+        EXPECT_EQ(v.hi, r == ranks - 1 ? n : std::min(n, v.ownHi + o));
+        if (r + 1 < ranks) {
+          EXPECT_EQ(v.toUpper, all[r + 1].levels[l].fromLower());
+          EXPECT_EQ(all[r + 1].levels[l].toLower, v.fromUpper());
+          EXPECT_LE(v.hi, all[r + 1].levels[l].ownHi);  // the overlap is the neighbour's own cells
+        }
+      }
+      EXPECT_EQ(next, n) << "level " << l;
+    }
+  }
+  EXPECT_EQ(overlapPlanes(0, 2), 4);
+  EXPECT_EQ(overlapPlanes(1, 2), 4);
+  EXPECT_EQ(overlapPlanes(2, 2), 2);
+}
+
+TEST(HierarchySlices, LocalSpecsPassTheHierarchyChecksWithPeriodicCutFaces) {
+  const auto spec = threeLevels();
+  const auto all = split(spec, 3);
+  for (int r = 0; r < 3; ++r) {
+    const auto& s = all[r].spec;
+    EXPECT_NO_THROW(kernels::refinement::checkHierarchySpec(s));
+    EXPECT_EQ(s.faces.kind[4] == kernels::FaceKind::Periodic, r > 0);
+    EXPECT_EQ(s.faces.kind[5] == kernels::FaceKind::Periodic, r < 2);
+    for (int l = 0; l < 3; ++l) {
+      EXPECT_EQ(s.levels[l].n[2], all[r].levels[l].hi - all[r].levels[l].lo);
+      EXPECT_EQ(s.levels[l].n[0], spec.levels[l].n[0]);
+    }
+    // level l's first local cell sits where it sits in the whole level, in level-0 units
+    for (int l = 1; l < 3; ++l) {
+      double whole = 0, local = all[r].levels[0].lo;
+      for (int k = 1; k <= l; ++k) {
+        whole += std::ldexp(spec.levels[k].origin[2], -(k - 1));
+        local += std::ldexp(s.levels[k].origin[2], -(k - 1));
+      }
+      EXPECT_DOUBLE_EQ(local, whole + std::ldexp(all[r].levels[l].lo, -l)) << "rank " << r << " level " << l;
+    }
+  }
+}
+
+TEST(HierarchySlices, PlaneCostsAddUpToTheCellUpdatesOfALevelZeroStep) {
+  const auto spec = threeLevels();
+  const auto cost = nestedPlaneCost(spec);
+  ASSERT_EQ(int(cost.size()), 24);
+  double expected = 12.0 * 12 * 24;  // level 0, no ring
+  expected += 2.0 * (12 + 4) * (12 + 4) * (32 + 4) + 4.0 * (12 + 4) * (12 + 4) * (48 + 4);
+  EXPECT_DOUBLE_EQ(std::accumulate(cost.begin(), cost.end(), 0.0), expected);
+  EXPECT_GT(cost[12], 20 * cost[0]);  // the finest level's planes dominate
+}
+
+TEST(HierarchySlices, OneRankGetsTheWholeSpec) {
+  const auto spec = threeLevels();
+  const auto one = split(spec, 1);
+  ASSERT_EQ(one.size(), 1u);
+  for (int l = 0; l < 3; ++l) {
+    EXPECT_EQ(one[0].levels[l].lo, 0);
+    EXPECT_EQ(one[0].levels[l].hi, spec.levels[l].n[2]);
+    EXPECT_EQ(one[0].spec.levels[l].origin[2], spec.levels[l].origin[2]);
+    EXPECT_EQ(one[0].levels[l].toLower + one[0].levels[l].toUpper, 0);
+  }
+  EXPECT_EQ(one[0].lower, -1);
+  EXPECT_EQ(one[0].upper, -1);
+}
+
+TEST(HierarchySlices, WhatCannotBeSplitIsRefusedWithTheReason) {
+  auto spec = threeLevels();
+  const std::vector<Slab> even{{0, 12}, {12, 12}};
+  EXPECT_EQ(refusal(spec, even), "");
+  auto periodic = spec;
+  periodic.faces.kind[4] = periodic.faces.kind[5] = kernels::FaceKind::Periodic;
+  EXPECT_NE(refusal(periodic, even).find("periodic z faces"), std::string::npos);
+  auto rohde = spec;
+  rohde.interface = kernels::refinement::InterfaceScheme::Rohde;
+  EXPECT_NE(refusal(rohde, even).find("Rohde"), std::string::npos);
+  // a middle slab of 3 level-0 planes is thinner than the level-0 overlap of 4
+  const std::string thin = refusal(spec, {{0, 10}, {10, 3}, {13, 11}});
+  EXPECT_NE(thin.find("reaches past"), std::string::npos) << thin;
+  EXPECT_NE(thin.find("at least 4 level-0 planes"), std::string::npos) << thin;
+  // the finer levels lie in level-0 planes 4 .. 19 and 6 .. 17: a rank on planes 0 .. 1 has
+  // no part of them, even with its overlap
+  const std::string none = refusal(spec, {{0, 1}, {1, 23}});
+  EXPECT_NE(none.find("rank 0"), std::string::npos) << none;
+}
