@@ -53,13 +53,14 @@ SnapshotBytes FlowSnapshotWriter::write(double time_s, const std::vector<ImageLe
   return close(b);
 }
 
-SnapshotBytes FlowSnapshotWriter::writePieces(double time_s, const ImageLevel* piece, const WingSurface& wing) {
+SnapshotBytes FlowSnapshotWriter::writePieces(double time_s, const std::vector<ImageLevel>& pieces,
+                                              const WingSurface& wing) {
   if (!options_.controller) throw std::logic_error("FlowSnapshotWriter::writePieces needs SnapshotOptions::controller");
   SnapshotBytes b;
   const bool root = options_.controller->GetLocalProcessId() == 0;
-  if (piece) {
+  if (!pieces.empty()) {
     const std::string name = fileName(options_.flowName, ".vthb");
-    b.flow = writeImageLevelPieces((fs::path(dir_) / name).string(), *piece, time_s, options_.controller, options_.image);
+    b.flow = writeImageLevelPieces((fs::path(dir_) / name).string(), pieces, time_s, options_.controller, options_.image);
     if (root) b.collections += flowPvd_.add(time_s, name);
   }
   if (root) addWing(time_s, wing, b);

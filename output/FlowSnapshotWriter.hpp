@@ -15,7 +15,7 @@
 //     auto bytes = writer.write(t, levels, output::WingSurface::fromPlanform(planform, pose));
 //   }
 // A run on several processes gives the writer their controller (SnapshotOptions::controller)
-// and calls writePieces on every process with its own piece of the level; rank 0 writes the
+// and calls writePieces on every process with its own piece of each level; rank 0 writes the
 // index, the wing and the collections (output/VtkImageLevels.hpp, writeImageLevelPieces).
 // Units: SI. Test: tests/output/test_VtkOutput.cpp (FlowSnapshotWriter.*), tests/parallel.
 #pragma once
@@ -56,10 +56,11 @@ class FlowSnapshotWriter {
     return write(time_s, levels, &wing);
   }
 
-  /// One snapshot of one level split over the controller's processes (collective): `piece` is
-  /// this process's part (may have no cells), null on every process when the sampling is
-  /// empty (then only the wing); the wing and the collections are written by rank 0.
-  SnapshotBytes writePieces(double time_s, const ImageLevel* piece, const WingSurface& wing);
+  /// One snapshot of levels split over the controller's processes (collective): `pieces` holds
+  /// this process's part of each sampled level (coarsest first; a part may have no cells),
+  /// none on every process when the sampling is empty (then only the wing); the wing and the
+  /// collections are written by rank 0.
+  SnapshotBytes writePieces(double time_s, const std::vector<ImageLevel>& pieces, const WingSurface& wing);
 
   const SnapshotOptions& options() const { return options_; }
   const std::string& directory() const { return dir_; }

@@ -232,29 +232,58 @@ std::string sharedTemporaryDirectory(vtkMultiProcessController* c, const fs::pat
   return tmp;
 }
 
+/// This process's pieces in an AMR whose boxes are every process's (gathered), blanked where a
+/// finer level covers them (its boxes are known on every process), solid cells hidden.
+vtkSmartPointer<vtkOverlappingAMR> pieceAmr(const std::vector<ImageLevel>& pieces, double time_s,
+                                            vtkMultiProcessController* controller) {
+  const int me = controller->GetLocalProcessId();
+  std::vector<std::vector<LevelSampling>> all;
+  std::vector<int> blocks;
+  std::vector<LevelSampling> perLevel;
+  for (const auto& p : pieces) {
+    all.push_back(gatherPieces(controller, p.sampling));
+    blocks.push_back(0);
+    for (const auto& s : all.back()) blocks.back() += s.empty() ? 0 : 1;
+    if (blocks.back() == 0) throw std::invalid_argument("writeImageLevelPieces: no process has cells of a level");
+    perLevel.push_back(p.sampling);
+  }
+  auto amr = emptyAmr(perLevel, blocks);
+  for (std::size_t l = 0; l < pieces.size(); ++l) {
+    unsigned b = 0;
+    for (std::size_t r = 0; r < all[l].size(); ++r) {
+      if (all[l][r].empty()) continue;
+      amr->SetAMRBox(unsigned(l), b, boxOf(all[l][r]));
+      if (int(r) == me) amr->SetDataSet(unsigned(l), b, gridOf(pieces[l]));
+      ++b;
+    }
+  }
+  if (pieces.size() > 1) vtkAMRUtilities::BlankCells(amr);
+  for (std::size_t l = 0; l < pieces.size(); ++l)
+    if (!pieces[l].sampling.empty()) {
+      vtkUniformGrid* mine = nullptr;
+      for (unsigned b = 0; b < amr->GetNumberOfDataSets(unsigned(l)) && !mine; ++b) mine = amr->GetDataSet(unsigned(l), b);
+      hideAndStamp(mine, pieces[l], time_s);
+    }
+  return amr;
+}
+
 }  // namespace
 
 std::uintmax_t writeImageLevelPieces(const std::string& path, const ImageLevel& piece, double time_s,
                                      vtkMultiProcessController* controller, const ImageWriteOptions& options) {
+  return writeImageLevelPieces(path, std::vector<ImageLevel>{piece}, time_s, controller, options);
+}
+
+std::uintmax_t writeImageLevelPieces(const std::string& path, const std::vector<ImageLevel>& pieces, double time_s,
+                                     vtkMultiProcessController* controller, const ImageWriteOptions& options) {
   const fs::path target(path);
   if (target.extension() != ".vthb")
     throw std::invalid_argument("writeImageLevelPieces: " + path + " must end in .vthb");
-  if (!piece.sampling.empty()) check(piece, 0);
-  const auto all = gatherPieces(controller, piece.sampling);
-  std::vector<int> blockOf(all.size(), -1);
-  int blocks = 0;
-  for (std::size_t r = 0; r < all.size(); ++r)
-    if (!all[r].empty()) blockOf[r] = blocks++;
-  if (blocks == 0) throw std::invalid_argument("writeImageLevelPieces: no process has cells to write");
-  auto amr = emptyAmr({piece.sampling}, {blocks});
-  for (std::size_t r = 0; r < all.size(); ++r)
-    if (blockOf[r] >= 0) amr->SetAMRBox(0, unsigned(blockOf[r]), boxOf(all[r]));
+  if (pieces.empty()) throw std::invalid_argument("writeImageLevelPieces: no levels");
+  for (std::size_t l = 0; l < pieces.size(); ++l)
+    if (!pieces[l].sampling.empty()) check(pieces[l], int(l));
+  const auto amr = pieceAmr(pieces, time_s, controller);
   const int me = controller->GetLocalProcessId();
-  if (blockOf[std::size_t(me)] >= 0) {
-    auto g = gridOf(piece);
-    hideAndStamp(g, piece, time_s);
-    amr->SetDataSet(0, unsigned(blockOf[std::size_t(me)]), g);
-  }
   const fs::path dir = parentOf(target);
   const std::string stem = target.stem().string();
   const std::string tmp = sharedTemporaryDirectory(controller, dir, stem);

@@ -11,12 +11,12 @@
 // boxes are checked to nest on whole parent cells; a multiblock of plain images shows the
 // coarse cells under the fine ones in VTK < 9.3 (vtkImageData had no blanking there).
 // Sub-region and stride are decided beforehand by output/LevelSampling.hpp.
-// Pieces (a run on several processes): writeImageLevelPieces writes one level whose cells are
-// split over the processes of a vtkMultiProcessController, each process its own piece, with
-// vtkXMLPUniformGridAMRWriter: process r's non-empty piece is dataset r' of level 0 (r'
-// counts the non-empty pieces below r) in the file <name>/<name>_<r'>.vti, written by
-// process r; rank 0 writes the index with every piece's AMR box. Only the six integers of
-// each box are gathered, never the fields.
+// Pieces (a run on several processes): writeImageLevelPieces writes levels whose cells are
+// split over the processes of a vtkMultiProcessController, each process its own piece of each
+// level, with vtkXMLPUniformGridAMRWriter: process r's non-empty piece of level l is dataset r'
+// of level l (r' counts the non-empty pieces of l below r), each in its own .vti file of
+// <name>/, written by process r; rank 0 writes the index with every piece's AMR box. Only six
+// integers per box are gathered, never the fields.
 // The snapshot is written into a temporary directory and moved into place (block folder
 // first, index last; output/AtomicFile.hpp). Units: SI. Test: tests/output/test_VtkOutput.cpp
 #pragma once
@@ -46,6 +46,13 @@ std::uintmax_t writeImageLevels(const std::string& path, const std::vector<Image
 /// every process. Throws std::invalid_argument for inconsistent arrays or no piece anywhere,
 /// std::runtime_error on every process if VTK fails on any.
 std::uintmax_t writeImageLevelPieces(const std::string& path, const ImageLevel& piece, double time_s,
+                                     vtkMultiProcessController* controller, const ImageWriteOptions& options = {});
+/// The same for every level of a nested grid: pieces[l] is this process's piece of level l
+/// (coarsest first, the same count on every process; a piece may be empty). Each process
+/// blanks its coarse cells under the finer boxes of every process (the cuts of a decomposed
+/// hierarchy keep a coarse cell and its children on one process). Throws as above, and when a
+/// level has no cells on any process.
+std::uintmax_t writeImageLevelPieces(const std::string& path, const std::vector<ImageLevel>& pieces, double time_s,
                                      vtkMultiProcessController* controller, const ImageWriteOptions& options = {});
 
 }  // namespace wingbeat::output

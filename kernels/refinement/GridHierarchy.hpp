@@ -67,6 +67,7 @@ class GridHierarchy {
   /// Offset of the active region inside the block (0 on level 0, Nest::ghost otherwise).
   int pad(int l) const { return levels_[l].pad; }
   const LevelBox& levelBox(int l) const { return spec_.levels[l]; }
+  const HierarchySpec& spec() const { return spec_; }
   double tau(int l) const { return levels_[l].tau; }
   CollisionParams<T>& params(int l) { return levels_[l].params; }
   /// Current (post-collision) state of level l.

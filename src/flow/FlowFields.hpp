@@ -266,23 +266,39 @@ std::vector<output::ImageLevel> flowSnapshot(const ExecSpace& space,
 }
 
 /// Placement of every level of a hierarchy whose level 0 is placed by `frame0` (node (i,j,k)
-/// of level 0 at origin + dx0 (i,j,k), as GridHierarchy::cellCentre in level-0 units).
-template <class T, class ExecSpace>
-std::vector<output::LevelGeometry> levelGeometries(const kernels::refinement::GridHierarchy<T, ExecSpace>& h,
-                                                   const geometry::LatticeFrame& frame0) {
+/// of level 0 at origin + dx0 (i,j,k); a level's first active node where
+/// GridHierarchy::cellCentre puts it, with the same arithmetic), from the spec alone.
+inline std::vector<output::LevelGeometry> levelGeometries(const kernels::refinement::HierarchySpec& spec,
+                                                          const geometry::LatticeFrame& frame0) {
   std::vector<output::LevelGeometry> gs;
-  for (int l = 0; l < h.levels(); ++l) {
+  double origin[3] = {0, 0, 0};
+  for (int l = 0; l < int(spec.levels.size()); ++l) {
     output::LevelGeometry g;
-    double p[3];
-    h.cellCentre(l, h.pad(l), h.pad(l), h.pad(l), p);
     for (int a = 0; a < 3; ++a) {
-      g.node0_m[a] = frame0.origin_m[a] + frame0.dx_m * p[a];
-      g.n[a] = h.levelBox(l).n[a];
+      if (l > 0) origin[a] = origin[a] + std::ldexp(double(spec.levels[l].origin[a]), -(l - 1));
+      g.node0_m[a] = frame0.origin_m[a] + frame0.dx_m * (origin[a] + std::ldexp(0.5, -l) - 0.5);
+      g.n[a] = spec.levels[l].n[a];
     }
     g.dx_m = std::ldexp(frame0.dx_m, -l);
     gs.push_back(g);
   }
   return gs;
+}
+
+/// The fields of level l of `h` at the sampling `s` (of its own active region), in SI for
+/// level-0 spacing and step dx0, dt0; `opt.periodic` applies to level 0 only.
+template <class T, class ExecSpace>
+output::ImageLevel levelFlowFields(const kernels::refinement::GridHierarchy<T, ExecSpace>& h, int l,
+                                   const output::LevelSampling& s, const geometry::LatticeFrame& frame0,
+                                   double rho0_kgm3, const FlowFieldOptions& opt = {}) {
+  UnitConverter u;
+  u.dx_m = std::ldexp(frame0.dx_m, -l);
+  u.dt_s = std::ldexp(frame0.dt_s, -l);
+  u.rho0_kgm3 = rho0_kgm3;
+  FlowFieldOptions o = opt;
+  if (l > 0) o.periodic = {false, false, false};
+  const auto& n = h.levelBox(l).n;
+  return computeFlowFields<T>(h.space(), h.state(l), {h.pad(l), h.pad(l), h.pad(l)}, {n[0], n[1], n[2]}, s, u, o);
 }
 
 /// All levels of a nested hierarchy (levels at one time: call between coarse steps).
@@ -292,18 +308,9 @@ std::vector<output::ImageLevel> flowSnapshot(const kernels::refinement::GridHier
                                              const geometry::LatticeFrame& frame0, double rho0_kgm3,
                                              const output::SamplingOptions& sampling, const FlowFieldOptions& opt = {}) {
   kernels::PhaseScope timed(kernels::Phase::Output);
-  const auto gs = levelGeometries(h, frame0);
   std::vector<output::ImageLevel> out;
-  for (const auto& s : output::planSampling(gs, sampling)) {
-    const int l = s.level;
-    UnitConverter u;
-    u.dx_m = gs[l].dx_m;
-    u.dt_s = std::ldexp(frame0.dt_s, -l);
-    u.rho0_kgm3 = rho0_kgm3;
-    FlowFieldOptions o = opt;
-    if (l > 0) o.periodic = {false, false, false};
-    out.push_back(computeFlowFields<T>(h.space(), h.state(l), {h.pad(l), h.pad(l), h.pad(l)}, gs[l].n, s, u, o));
-  }
+  for (const auto& s : output::planSampling(levelGeometries(h.spec(), frame0), sampling))
+    out.push_back(levelFlowFields(h, s.level, s, frame0, rho0_kgm3, opt));
   return out;
 }
 

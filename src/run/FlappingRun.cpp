@@ -371,7 +371,8 @@ void setupSlabs(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWri
   if (vtk)
     f.snapshot = [b, g, vtk, &p](double t, const coupling::WingState& st) {
       const auto piece = b->flow().snapshotPiece(g.units, vtk->options().sampling);
-      vtk->writePieces(t, piece ? &*piece : nullptr, wingSurfaceAt(p.planform, st, g.rotationPoint_m));
+      vtk->writePieces(t, piece ? std::vector<output::ImageLevel>{*piece} : std::vector<output::ImageLevel>{},
+                       wingSurfaceAt(p.planform, st, g.rotationPoint_m));
     };
   f.agreeOnStop = agreedStopSignal;
   f.rankReport = [b](long steps) {
@@ -431,6 +432,15 @@ Flow buildUniformFlow(const FlappingCase& c, Plan& p, output::FlowSnapshotWriter
   return f;
 }
 
+/// Where level 0 of the nested grids sits: origin, spacing and step.
+geometry::LatticeFrame levelZeroFrame(const FlappingHierarchy& g) {
+  geometry::LatticeFrame frame0;
+  for (int a = 0; a < 3; ++a) frame0.origin_m[a] = g.origin0_m[a];
+  frame0.dx_m = g.dx0_m;
+  frame0.dt_s = g.dt0_s;
+  return frame0;
+}
+
 /// The levels of the whole hierarchy in the grid's JSON (counts from the spec, bytes summed over
 /// the ranks' hierarchies) and the cell updates per finest step.
 template <class H>
@@ -453,9 +463,10 @@ void addNestedLevels(const H& local, const kernels::refinement::HierarchySpec& w
 
 #if defined(WINGBEAT_HAVE_MPI)
 /// Nested grids split into z slabs of every level over the ranks
-/// (src/parallel/mpi/SlabHierarchyFlow.hpp); no flow snapshots (refused in planRun).
+/// (src/parallel/mpi/SlabHierarchyFlow.hpp); a flow snapshot is written in pieces, one per rank
+/// and level.
 template <class TT>
-void setupNestedSlabs(const FlappingCase& c, Plan& p, Flow& f) {
+void setupNestedSlabs(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWriter* vtk) {
   using FlowT = parallel::SlabHierarchyFlow<TT>;
   const auto& g = *p.nested;
   auto b = std::make_shared<LbmWingBackend<TT, FlowT>>(p.planform, g.rotationPoint_m, [&](BodySpec wing) {
@@ -468,6 +479,14 @@ void setupNestedSlabs(const FlappingCase& c, Plan& p, Flow& f) {
     return agreedHit(scanHierarchy<TT>(flow.hierarchy(), flow.localOrigin0_m(), dx0, o, lim),
                      [&flow](int l) { return flow.blockOffsetZ(l); });
   };
+  if (vtk) {
+    f.snapshot = [b, frame0 = levelZeroFrame(g), vtk, &p, rp = g.rotationPoint_m, rho = c.density_kgm3](
+                     double t, const coupling::WingState& st) {
+      vtk->writePieces(t, b->flow().snapshotPieces(frame0, rho, vtk->options().sampling),
+                       wingSurfaceAt(p.planform, st, rp));
+    };
+    f.snapshotReady = [b] { return b->flow().levelsAligned(); };
+  }
   f.agreeOnStop = agreedStopSignal;
   f.rankReport = [b](long steps) {
     return nlohmann::json{
@@ -480,7 +499,7 @@ void setupNestedSlabs(const FlappingCase& c, Plan& p, Flow& f) {
 template <class TT>
 void setupNested(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWriter* vtk) {
 #if defined(WINGBEAT_HAVE_MPI)
-  if (parallel::worldSize() > 1) return setupNestedSlabs<TT>(c, p, f);
+  if (parallel::worldSize() > 1) return setupNestedSlabs<TT>(c, p, f, vtk);
 #endif
   using FlowT = NestedBodyFlow<TT>;
   const auto& g = *p.nested;
@@ -493,11 +512,7 @@ void setupNested(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWr
     return scanHierarchy<TT>(b->flow().hierarchy(), o0, dx0, o, lim);
   };
   if (vtk) {
-    geometry::LatticeFrame frame0;
-    for (int a = 0; a < 3; ++a) frame0.origin_m[a] = g.origin0_m[a];
-    frame0.dx_m = g.dx0_m;
-    frame0.dt_s = g.dt0_s;
-    f.snapshot = [b, frame0, vtk, &p, rp = g.rotationPoint_m, rho = c.density_kgm3](double t,
+    f.snapshot = [b, frame0 = levelZeroFrame(g), vtk, &p, rp = g.rotationPoint_m, rho = c.density_kgm3](double t,
                                                                                     const coupling::WingState& st) {
       auto levels = flowSnapshot<TT>(b->flow().hierarchy(), frame0, rho, vtk->options().sampling);
       vtk->write(t, levels, wingSurfaceAt(p.planform, st, rp));

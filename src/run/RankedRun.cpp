@@ -17,12 +17,14 @@ int slabGranule(const FlappingCase& c) {
 namespace {
 
 /// Nested grids on several ranks: the hierarchy must split (src/parallel/HierarchySlices.hpp),
-/// and its flow snapshots are not written in pieces yet.
+/// and their flow snapshots are written in pieces at stride 1 only (a coarser output cell
+/// could straddle a cut of a finer level).
 template <class Refuse>
 void refuseNestedSplit(const FlappingCase& c, const kernels::refinement::HierarchySpec& spec, const Refuse& refuse) {
-  if (c.vtkEveryPeriods > 0 || !c.vtkPhases.empty())
-    refuse("flow snapshots of nested grids are not written in pieces yet; set output.vtk_every_periods = 0 and "
-           "drop output.vtk_phases, or run on one rank");
+  if (slabGranule(c) > 1)
+    refuse(fmt::format("flow snapshots of nested grids on several ranks are written at output.vtk_stride = 1 only "
+                       "(it is {}); set output.vtk_stride = 1, or output.vtk_every_periods = 0, or run on one rank",
+                       c.vtkStride));
   try {
     (void)parallel::sliceHierarchy(spec, parallel::costBalancedSlabs(parallel::nestedPlaneCost(spec),
                                                                      parallel::worldSize()));

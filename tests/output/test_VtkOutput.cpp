@@ -1,5 +1,5 @@
 // Tests: output/AtomicFile, LevelSampling, VtkImageLevels, WingSurfaceVtp, PvdSeries,
-// SnapshotSchedule, FlowSnapshotWriter, writeImageLevelPieces (one process), src/flow/FlowFields.hpp
+// SnapshotSchedule, FlowSnapshotWriter, writeImageLevelPieces (one process, one and two levels), src/flow/FlowFields.hpp
 // and output/render_vortices.py.
 // References: a solid-body rotation u = w x (X - c) with a linear density (VALIDATION-style
 // analytic field: curl u = 2 w, Q = |w|^2, p = rho0 cs^2 (dx/dt)^2 drho, all exact for
@@ -716,6 +716,41 @@ TEST(VtkImageLevelPieces, OneProcessReadsBackAsTheSerialWriter) {
     ASSERT_EQ(x->GetNumberOfValues(), y->GetNumberOfValues());
     for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i) ASSERT_EQ(x->GetVariantValue(i).ToDouble(), y->GetVariantValue(i).ToDouble());
   }
+}
+
+TEST(VtkImageLevelPieces, TwoLevelsOnOneProcessBlankAsTheSerialWriter) {
+  output::LevelGeometry g0, g1;
+  g0.node0_m = {0.5e-3, 0.5e-3, 0.5e-3};
+  g0.dx_m = 1e-3;
+  g0.n = {12, 10, 8};
+  g1.dx_m = 0.5e-3;
+  g1.node0_m = {4.25e-3, 3.25e-3, 2.25e-3};  // level-0 cells 4.., 3.., 2.. refined
+  g1.n = {8, 6, 4};
+  const auto plan = output::planSampling({g0, g1}, output::SamplingOptions{});
+  ASSERT_EQ(plan.size(), 2u);
+  const std::vector<output::ImageLevel> levels{gaussianTube(plan[0], 6e-3, 2e-3, 1e4),
+                                               gaussianTube(plan[1], 6e-3, 2e-3, 1e4)};
+  const fs::path d = scratch("vtk_pieces_levels");
+  output::writeImageLevels((d / "serial.vthb").string(), levels, 0.5);
+  vtkNew<vtkDummyController> one;
+  (void)output::writeImageLevelPieces((d / "pieces.vthb").string(), levels, 0.5, one);
+  const auto a = readAmr(d / "serial.vthb"), b = readAmr(d / "pieces.vthb");
+  ASSERT_TRUE(a && b);
+  ASSERT_EQ(b->GetNumberOfLevels(), 2u);
+  for (unsigned l = 0; l < 2; ++l)
+    for (const char* name : {"velocity", "Q", "vtkGhostType"}) {
+      vtkDataArray* x = a->GetDataSet(l, 0)->GetCellData()->GetArray(name);
+      vtkDataArray* y = b->GetDataSet(l, 0)->GetCellData()->GetArray(name);
+      ASSERT_TRUE(x && y) << name;
+      ASSERT_EQ(x->GetNumberOfValues(), y->GetNumberOfValues());
+      for (vtkIdType i = 0; i < x->GetNumberOfValues(); ++i)
+        ASSERT_EQ(x->GetVariantValue(i).ToDouble(), y->GetVariantValue(i).ToDouble()) << name << " level " << l;
+    }
+  // the covered level-0 cells are blanked: 4 x 3 x 2 of them
+  vtkDataArray* ghost = b->GetDataSet(0, 0)->GetCellData()->GetArray("vtkGhostType");
+  int refined = 0;
+  for (vtkIdType i = 0; i < ghost->GetNumberOfValues(); ++i) refined += int(ghost->GetVariantValue(i).ToInt()) & 8 ? 1 : 0;
+  EXPECT_EQ(refined, 4 * 3 * 2);
 }
 
 TEST(VtkImageLevelPieces, NoCellsAnywhereRefused) {

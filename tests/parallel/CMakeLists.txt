@@ -48,8 +48,9 @@ set_tests_properties(mpi.TooManyRanksRefused PROPERTIES PASS_REGULAR_EXPRESSION 
 # ranks; stride 2 on 3 ranks, the slabs cut on whole output cells: 4 + 2 + 4 planes), compared
 # with the single-process snapshots (compare_ranks.py states the criteria). The two-level
 # variant tiny_nested.toml on 2 ranks (and continued from its checkpoints) and on 3 ranks
-# (9 + 4 + 9 level-0 planes): the wing and the finer level cross the cuts. On 4 ranks its slabs
-# are thinner than the level-0 overlap: refused with exit 2 before anything is written.
+# (9 + 4 + 9 level-0 planes): the wing and the finer level cross the cuts; snapshots at stride
+# 1, one piece per rank and level, blanking included. On 4 ranks its slabs are thinner than the
+# level-0 overlap: refused with exit 2 before anything is written.
 function(wingbeat_mpi_run_test name np case)
   add_test(NAME ${name}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.py $<TARGET_FILE:wingbeat>
@@ -61,8 +62,8 @@ endfunction()
 string(REPLACE ";" " " _wb_mpi_flags_text "${_wb_mpi_flags}")
 wingbeat_mpi_run_test(mpi.FlappingTwoRanksMatchOneProcessAndRestart 2 tiny_flapping.toml --restart --vtk-stride 1)
 wingbeat_mpi_run_test(mpi.FlappingThreeRanksUnevenMatchOneProcess 3 tiny_flapping.toml --vtk-stride 2)
-wingbeat_mpi_run_test(mpi.FlappingNestedTwoRanksMatchOneProcessAndRestart 2 tiny_nested.toml --restart)
-wingbeat_mpi_run_test(mpi.FlappingNestedThreeRanksMatchOneProcess 3 tiny_nested.toml)
+wingbeat_mpi_run_test(mpi.FlappingNestedTwoRanksMatchOneProcessAndRestart 2 tiny_nested.toml --restart --vtk-stride 1)
+wingbeat_mpi_run_test(mpi.FlappingNestedThreeRanksMatchOneProcess 3 tiny_nested.toml --vtk-stride 1)
 
 # `wingbeat bench --scaling --ranks 1,2` (src/bench/ScalingBench.hpp): the tiny case on 1 and 2
 # ranks through mpirun with the flags above; the CSV's ranks rows carry the halo bytes and the

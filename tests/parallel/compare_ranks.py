@@ -10,9 +10,10 @@ Pass criteria (exit 0), else exit 1 with the reason:
     max |a - b| <= 1e-9 x (max |a| of the column) + 1e-300 (the ranks add the load sums in
     another order; double precision);
   - --vtk-stride S: both runs write flow snapshots every half period with output.vtk_stride S;
-    the ranked run's .vthb has one level-0 piece per rank (each its own .vti file), and the
-    pieces put together equal the single-process snapshot cell for cell: every field within
-    1e-6 of its largest magnitude (float output of populations equal to round-off);
+    the ranked run's .vthb has the same levels, one level-0 piece per rank, each piece its own
+    .vti file, and on every level the pieces put together equal the single-process snapshot
+    cell for cell: every field within 1e-6 of its largest magnitude (float output of
+    populations equal to round-off), the blanking of covered cells (vtkGhostType) equal;
   - --restart: the ranked run's folder, its newest checkpoint of every rank damaged and its
     outputs removed, continued with --restart from the half-period checkpoints, reproduces the
     ranked run's timeseries.csv byte for byte.
@@ -47,27 +48,38 @@ def with_snapshots(case, work, stride):
     return path
 
 
-def level0(path):
-    """The level-0 pieces of a .vthb put together: {field: array (nz, ny, nx, comps)}, pieces."""
+def levels(path):
+    """Every level's pieces of a .vthb put together: [{field: array (nz, ny, nx, comps)}] per
+    level (the blanking array vtkGhostType among the fields), and the pieces per level."""
     import numpy as np
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
     r = vtk.vtkXMLUniformGridAMRReader()
     r.SetFileName(path)
-    r.SetMaximumLevelsToReadByDefault(0)
+    r.SetMaximumLevelsToReadByDefault(0)  # 0: every level
     r.Update()
     amr = r.GetOutput()
-    grids = [amr.GetDataSet(0, b) for b in range(amr.GetNumberOfDataSets(0))]
-    if any(g is None for g in grids):
-        sys.exit(f"FAIL: {path}: a piece named in the index could not be read")
+    out, counts = [], []
+    for level in range(amr.GetNumberOfLevels()):
+        grids = [amr.GetDataSet(level, b) for b in range(amr.GetNumberOfDataSets(level))]
+        if not grids or any(g is None for g in grids):
+            sys.exit(f"FAIL: {path}: a piece of level {level} named in the index could not be read")
+        out.append(assemble(grids, np, vtk_to_numpy))
+        counts.append(len(grids))
+    return out, counts
+
+
+def assemble(grids, np, vtk_to_numpy):
+    """The pieces of one level placed by their origins into one array per field."""
     h = grids[0].GetSpacing()
     o = [min(g.GetOrigin()[a] for g in grids) for a in range(3)]
     pieces = []
     for g in grids:
         first = [round((g.GetOrigin()[a] - o[a]) / h[a]) for a in range(3)]
         dims = [d - 1 for d in g.GetDimensions()]
-        fields = {k: vtk_to_numpy(g.GetCellData().GetArray(k)).reshape(dims[2], dims[1], dims[0], -1)
-                  for k in ("velocity", "pressure", "vorticity", "Q")}
+        cd = g.GetCellData()
+        names = [k for k in ("velocity", "pressure", "vorticity", "Q", "vtkGhostType") if cd.GetArray(k) is not None]
+        fields = {k: vtk_to_numpy(cd.GetArray(k)).astype(float).reshape(dims[2], dims[1], dims[0], -1) for k in names}
         pieces.append((first, dims, fields))
     lo = [min(p[0][a] for p in pieces) for a in range(3)]
     hi = [max(p[0][a] + p[1][a] for p in pieces) for a in range(3)]
@@ -77,7 +89,7 @@ def level0(path):
         z, y, x = (first[a] - lo[a] for a in (2, 1, 0))
         for k, v in fields.items():
             out[k][z:z + dims[2], y:y + dims[1], x:x + dims[0]] = v
-    return out, len(pieces)
+    return out
 
 
 def compare_snapshots(one, many, n):
@@ -87,19 +99,22 @@ def compare_snapshots(one, many, n):
         sys.exit(f"FAIL: snapshots differ: {names} vs {os.listdir(os.path.join(many, 'vtk'))}")
     worst = 0.0
     for name in names:
-        a, _ = level0(os.path.join(one, "vtk", name))
-        b, pieces = level0(os.path.join(many, "vtk", name))
+        a, _ = levels(os.path.join(one, "vtk", name))
+        b, pieces = levels(os.path.join(many, "vtk", name))
         files = os.listdir(os.path.join(many, "vtk", name[:-5]))
-        if pieces != n or len(files) != n:
-            sys.exit(f"FAIL: {name}: {pieces} pieces in the index, {len(files)} files; expected {n}")
-        for k in a:
-            if a[k].shape != b[k].shape or np.isnan(b[k]).any():
-                sys.exit(f"FAIL: {name}: {k}: the pieces do not tile the snapshot ({b[k].shape} vs {a[k].shape})")
-            err = np.abs(a[k] - b[k]).max() / (np.abs(a[k]).max() or 1.0)
-            worst = max(worst, err)
-            if err > 1e-6:
-                sys.exit(f"FAIL: {name}: {k}: max difference {err:.3e} of its scale > 1e-6")
-    print(f"{len(names)} snapshots: {n} pieces each, largest field difference {worst:.3e} of its scale (tolerance 1e-6)")
+        if len(a) != len(b) or pieces[0] != n or len(files) != sum(pieces):
+            sys.exit(f"FAIL: {name}: {len(b)} levels with {pieces} pieces in the index, {len(files)} files; "
+                     f"expected {len(a)} levels, {n} level-0 pieces")
+        for level, (la, lb) in enumerate(zip(a, b)):
+            for k in la:
+                if k not in lb or la[k].shape != lb[k].shape or np.isnan(lb[k]).any():
+                    sys.exit(f"FAIL: {name}: level {level} {k}: the pieces do not tile the snapshot")
+                err = np.abs(la[k] - lb[k]).max() / (np.abs(la[k]).max() or 1.0)
+                worst = max(worst, err)
+                if err > 1e-6:
+                    sys.exit(f"FAIL: {name}: level {level} {k}: max difference {err:.3e} of its scale > 1e-6")
+    print(f"{len(names)} snapshots: {n} level-0 pieces each, {len(a)} levels, largest field difference "
+          f"{worst:.3e} of its scale (tolerance 1e-6)")
 
 
 def main():

@@ -16,7 +16,9 @@
 // checks theta across ranks at the end). Without bodies the owned populations are the
 // single-process ones bit for bit (wingbeat_mpi nested --verify); with bodies the load sums
 // are added in another order, so loads and theta agree to round-off. The absorbing layer is the
-// whole block's cut to the local planes (src/parallel/SpongeSlab.hpp). One rank: the local
+// whole block's cut to the local planes (src/parallel/SpongeSlab.hpp). A flow snapshot is written
+// in pieces, one per rank and level, each computed from the rank's own planes and its overlap
+// (stride 1: an output cell is one node, so no cut splits one). One rank: the local
 // hierarchy is the whole one and nothing is exchanged (the same bits as NestedBodyFlow).
 // Halo values per refresh of level l: 27 x (its rectangle) x (overlap planes on both sides).
 // Units: SI at the interface, lattice inside. Test: tests/parallel (ctest label mpi).
@@ -31,8 +33,10 @@
 #include <vector>
 #include "kernels/lattice/PhaseTimer.hpp"
 #include "kernels/parallel/HaloPack.hpp"
+#include "src/flow/FlowFields.hpp"
 #include "src/flow/NestedBodyFlow.hpp"
 #include "src/parallel/HierarchySlices.hpp"
+#include "src/parallel/SlabPiece.hpp"
 #include "src/parallel/SpongeSlab.hpp"
 #include "src/parallel/mpi/HaloExchange.hpp"
 
@@ -107,6 +111,21 @@ class SlabHierarchyFlow {
       const double p[3] = {pos[0], pos[1], pos[2] + dz};
       field(p, rho, u, g);
     });
+  }
+  /// This rank's pieces of a flow snapshot of every level (src/parallel/SlabPiece.hpp: the
+  /// output cells of its own planes, stride 1), frame0 placing level 0 of the whole hierarchy;
+  /// none when the sampling of the whole grid is empty (the same on every rank). Between
+  /// level-0 steps (levelsAligned), when every overlap holds its owner's values.
+  std::vector<output::ImageLevel> snapshotPieces(const geometry::LatticeFrame& frame0, double rho0_kgm3,
+                                                 const output::SamplingOptions& sampling) const {
+    kernels::PhaseScope timed(kernels::Phase::Output);
+    std::vector<output::ImageLevel> out;
+    for (const auto& s : output::planSampling(levelGeometries(global_, frame0), sampling)) {
+      const auto& v = slice_.levels[std::size_t(s.level)];
+      const auto piece = slabPiece(s, Slab{v.ownLo, v.ownHi - v.ownLo}, v.lo);
+      out.push_back(levelFlowFields(local_.hierarchy(), s.level, piece, frame0, rho0_kgm3));
+    }
+    return out;
   }
   /// Bytes this rank sent in every exchange so far.
   std::int64_t haloBytesSent() const { return haloValuesTotal_ * std::int64_t(sizeof(T)); }
