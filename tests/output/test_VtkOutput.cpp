@@ -1,6 +1,6 @@
 // Tests: output/AtomicFile, LevelSampling, VtkImageLevels, WingSurfaceVtp, PvdSeries,
-// SnapshotSchedule, FlowSnapshotWriter, writeImageLevelPieces (one process, one and two levels), src/flow/FlowFields.hpp
-// and output/render_vortices.py.
+// SnapshotSchedule, FlowSnapshotWriter, writeImageLevelPieces (one process, one and two
+// levels), src/flow/FlowFields.hpp and output/render_vortices.py.
 // References: a solid-body rotation u = w x (X - c) with a linear density (VALIDATION-style
 // analytic field: curl u = 2 w, Q = |w|^2, p = rho0 cs^2 (dx/dt)^2 drho, all exact for
 // second-order differences of linear fields) on a 2-level GridHierarchy; AMR geometry from
