@@ -10,11 +10,17 @@
 //    row kernel (its y/z sources are all plain neighbours, its row ends take the x face rule).
 // Per cell the same arithmetic as the bulk kernel and WallStreamCollide, so the same values. Faces with a velocity
 // profile, and device back-ends, keep the scalar kernel over every face cell.
+// The split form can also step a range of z planes at a time (bulk / run with z0, z1; the row
+// lists are z-major, so a plane range is a contiguous part of each): a decomposed block
+// updates the planes next to its neighbours first, posts their exchange, then the rest
+// (src/parallel/mpi/SlabBodyFlow.hpp).
 // Units: lattice. Test: tests/kernels/test_FaceStep.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <string>
+#include <algorithm>
 #include <type_traits>
+#include <utility>
 #include <vector>
 #include "kernels/stream/StreamCollide.hpp"
 #include "kernels/boundary/FaceBoundary.hpp"
@@ -145,6 +151,26 @@ class FaceStep {
       }
     rows_ = toDevice<mem_space>("wingbeat::wallRows", faceRows);
     interior_ = toDevice<mem_space>("wingbeat::interiorRows", interior);
+    rowsAt_ = firstRowOfPlanes(faceRows, b);
+    interiorAt_ = firstRowOfPlanes(interior, b);
+  }
+
+  /// True when bulk / run can step a range of planes (the split form).
+  bool stepsPlanes() const { return split_; }
+  /// The rows off the y/z faces of planes z0 <= z < z1 (stepsPlanes() only).
+  template <class Op>
+  void bulk(const ExecSpace& space, const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
+            const CollisionParams<T>& p, const SpongeProfile<T, mem_space>& sponge, int z0, int z1) const {
+    const auto rows = planeRows(interior_, interiorAt_, z0, z1);
+    if (rows.extent(0) == 0) return;
+    if (!xFaces_) streamCollide<T, Op>(space, src, dst, p, sponge, rows);
+    else launchRows<Op>(space, src, dst, p, sponge, rows);
+  }
+  /// The face rows of planes z0 <= z < z1 (after bulk of the same planes; stepsPlanes() only).
+  template <class Op>
+  void run(const ExecSpace& space, const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
+           const CollisionParams<T>& p, const SpongeProfile<T, mem_space>& sponge, int z0, int z1) const {
+    launchRows<Op>(space, src, dst, p, sponge, planeRows(rows_, rowsAt_, z0, z1));
   }
 
   std::int64_t cellCount() const { return count_; }
@@ -208,9 +234,21 @@ class FaceStep {
 #endif
   }
 
+  /// at[z]: index of the first row of plane >= z in a z-major row list (at[nz] = its size).
+  static std::vector<int> firstRowOfPlanes(const std::vector<int>& rows, const Box& b) {
+    std::vector<int> at(std::size_t(b.nz) + 1, int(rows.size()));
+    for (int i = int(rows.size()) - 1; i >= 0; --i) at[std::size_t(rows[std::size_t(i)] / b.ny)] = i;
+    for (int z = b.nz - 1; z >= 0; --z) at[std::size_t(z)] = std::min(at[std::size_t(z)], at[std::size_t(z) + 1]);
+    return at;
+  }
+  static IndexView planeRows(const IndexView& rows, const std::vector<int>& at, int z0, int z1) {
+    return Kokkos::subview(rows, std::make_pair(at[std::size_t(z0)], at[std::size_t(z1)]));
+  }
+
   Box box_;
   FaceSet faces_;
   FaceProfiles<T, mem_space> profiles_;
+  std::vector<int> rowsAt_, interiorAt_;  ///< firstRowOfPlanes of rows_ and interior_
   bool split_ = false;
   bool xFaces_ = false;  ///< an x face is not periodic: the row ends take the face rule
   std::int64_t count_ = 0;

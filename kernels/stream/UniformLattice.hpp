@@ -7,6 +7,7 @@
 #include <Kokkos_Core.hpp>
 #include <functional>
 #include <utility>
+#include <vector>
 #include "kernels/lattice/Macroscopic.hpp"
 #include "kernels/stream/StreamCollide.hpp"
 #include "kernels/boundary/FaceBoundary.hpp"
@@ -53,6 +54,35 @@ class UniformLattice {
       if (!faceStep_.empty()) {
         kernels::PhaseScope timed(kernels::Phase::Faces);
         faceStep_.template run<Op>(space_, a_, b_, p, sponge_);
+      }
+    });
+    std::swap(a_, b_);
+  }
+
+  /// True when stepPlanes can run (host back-end with face rows, kernels/boundary/FaceStep.hpp).
+  bool stepsPlanes() const { return faceStep_.stepsPlanes(); }
+  /// One time step of planes only, part by part: `parts` are plane ranges [z0, z1), updated in
+  /// order, afterPart(k, dst) after part k (dst: the new state of its planes, before the
+  /// swap); planes in no part are not updated. Per cell the arithmetic of step(). Fences
+  /// before each afterPart.
+  void stepPlanes(const CollisionParams<T>& p, const std::function<void(field_type&)>& beforeStream,
+                  const std::vector<std::pair<int, int>>& parts,
+                  const std::function<void(std::size_t, field_type&)>& afterPart) {
+    if (beforeStream) beforeStream(a_);
+    withCollision(collision_, [&](auto op) {
+      using Op = decltype(op);
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        const auto [z0, z1] = parts[k];
+        {
+          kernels::PhaseScope timed(kernels::Phase::Bulk);
+          faceStep_.template bulk<Op>(space_, a_, b_, p, sponge_, z0, z1);
+        }
+        {
+          kernels::PhaseScope timed(kernels::Phase::Faces);
+          faceStep_.template run<Op>(space_, a_, b_, p, sponge_, z0, z1);
+        }
+        space_.fence();
+        if (afterPart) afterPart(k, b_);
       }
     });
     std::swap(a_, b_);

@@ -79,6 +79,15 @@ class UniformBodyFlow {
     ++step_;
   }
 
+  /// advance() by plane ranges (UniformLattice::stepPlanes; lattice().stepsPlanes() only).
+  void advancePlanes(const std::vector<std::pair<int, int>>& parts,
+                     const std::function<void(std::size_t, typename Lattice::field_type&)>& afterPart) {
+    if (!prepared_) throw std::logic_error("UniformBodyFlow::advance() without prepare()");
+    lat_.stepPlanes(params_, [&](typename Lattice::field_type& a) { coupling_.scatter(a); }, parts, afterPart);
+    prepared_ = false;
+    ++step_;
+  }
+
   Eigen::Vector3d toCells(const Eigen::Vector3d& X_m) const { return coupling_.toCells(X_m); }
 
   /// Saves or loads the state between steps (src/run/Checkpoint.hpp).

@@ -3,11 +3,14 @@
 // row, then the scalar WallStreamCollide over every face cell) for a random state, all face
 // kinds (moving wall, moving inlet, outflow, periodic; each x face kind at the row ends) and
 // the absorbing layer fused in, with
-// rows shorter and longer than a SIMD pack; and the fused sponge's sigma equals the listed one
-// (kernels/boundary/Sponge.hpp) on every cell.
+// rows shorter and longer than a SIMD pack; the step by plane ranges equals the whole step bit
+// for bit and leaves planes outside the ranges alone; and the fused sponge's sigma equals the
+// listed one (kernels/boundary/Sponge.hpp) on every cell.
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
+#include <cstring>
 #include <random>
+#include <utility>
 #include "kernels/boundary/FaceStep.hpp"
 #include "kernels/collision/Cumulant.hpp"
 
@@ -104,6 +107,50 @@ TEST(FaceStep, RowEndsOfOutflowAndMovingWallXFaces) {
   f.velocity[1][0] = 0.01, f.velocity[1][1] = -0.02, f.velocity[1][2] = 0.015;
   for (bool sponge : {false, true}) EXPECT_LT(splitMinusReference<double>(Box{21, 6, 5}, f, sponge), 1e-15) << sponge;
   EXPECT_LT(splitMinusReference<float>(Box{37, 6, 5}, f, true), 1e-7);
+}
+
+TEST(FaceStep, PlaneRangesGiveTheWholeStepBitForBit) {
+  // the planes next to a neighbour first, then the others, as a decomposed block steps them
+  // (src/parallel/mpi/SlabBodyFlow.hpp); plane 0 in no range keeps its old values
+  using T = float;
+  using Exec = Kokkos::DefaultExecutionSpace;
+  using Mem = Exec::memory_space;
+  for (bool px : {false, true}) {
+    const Box b{19, 7, 8};
+    const FaceSet faces = mixedFaces(px);
+    PdfField<T, Mem> a("a", b), whole("whole", b), parts("parts", b);
+    auto h = Kokkos::create_mirror_view(a.storage);
+    std::mt19937 g(5);
+    std::uniform_real_distribution<double> u(-0.02, 0.02);
+    for (std::size_t i = 0; i < h.extent(0); ++i) h(i) = T(u(g));
+    Kokkos::deep_copy(a.storage, h);
+    Kokkos::deep_copy(parts.storage, T(7));
+    CollisionParams<T> p;
+    p.omega = T(1.0 / 0.57);
+    SpongeSpec ss;
+    ss.cells = 2, ss.strength = 0.2;
+    const auto sp = makeSpongeProfile<T, Mem>(b, faces, ss);
+    FaceStep<T, Exec> fs(b, faces, FaceProfiles<T, Mem>{});
+    ASSERT_TRUE(fs.stepsPlanes());
+    fs.template bulk<Cumulant>(Exec{}, a, whole, p, sp);
+    fs.template run<Cumulant>(Exec{}, a, whole, p, sp);
+    for (const auto& [z0, z1] : {std::pair{1, 2}, std::pair{6, 8}, std::pair{2, 6}}) {
+      fs.template bulk<Cumulant>(Exec{}, a, parts, p, sp, z0, z1);
+      fs.template run<Cumulant>(Exec{}, a, parts, p, sp, z0, z1);
+    }
+    Kokkos::fence();
+    auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, whole.storage);
+    auto q = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, parts.storage);
+    int differ = 0, kept = 0;
+    for (int n = 0; n < 27; ++n)
+      for (int c = 0; c < b.cells(); ++c) {
+        const std::size_t i = PdfField<T, Mem>::guard + n * a.stride + c;
+        if (c / (b.nx * b.ny) == 0) kept += q(i) == T(7) ? 1 : 0;
+        else differ += std::memcmp(&w(i), &q(i), sizeof(T)) != 0 ? 1 : 0;
+      }
+    EXPECT_EQ(differ, 0) << px;
+    EXPECT_EQ(kept, 27 * b.nx * b.ny) << px;
+  }
 }
 
 TEST(FaceStep, FusedSpongeSigmaEqualsListedSigma) {

@@ -15,8 +15,13 @@
 //      changes nothing else; MovingBodies::setAfterRefill): the bounce-back of a link next to
 //      the cut reads cells that the neighbour has just refilled;
 //   2. advance(): bounce-back values into the source copy, the pull stream-collide of the local
-//      block (the ghost planes are updated too, from a wrap, and overwritten by the next
-//      exchange before anything reads them), swap.
+//      block, swap. With the host row kernels (UniformLattice::stepsPlanes) the two planes next
+//      to the neighbours go first; their 9 crossing populations are then posted (non-blocking)
+//      and travel while the other own planes are updated; prepare() of the next step waits for
+//      them and exchanges only the other 18 near the bodies. The ghost planes themselves are
+//      not updated (the exchange overwrites them before anything reads them). Without the row
+//      kernels the whole block is updated (ghosts from a wrap) and prepare() exchanges both parts
+//      at once.
 // The box faces and the absorbing layer are the single-process ones: a ghost side of the local
 // block is a periodic face there, and the layer's per-axis profile is the global one cut to
 // the local planes. One rank: no ghosts, the same operations as UniformBodyFlow, so the same
@@ -125,16 +130,41 @@ class SlabBodyFlow {
 
   void initialiseUniform(const Eigen::Vector3d& u_mps) { local_.initialiseUniform(u_mps); }
 
+  ~SlabBodyFlow() {
+    try {
+      completePending();
+    } catch (...) {  // a failed wait at the end of a run: nothing left to receive into
+    }
+  }
+  SlabBodyFlow(const SlabBodyFlow&) = delete;
+  SlabBodyFlow& operator=(const SlabBodyFlow&) = delete;
+
   /// Bodies at t_n, loads at t_n summed over the ranks (see the header). Call advance() next.
   void prepare() {
-    haloValues_ = 0;
+    haloValues_ = pending_ ? crossingValues_ : 0;
     near_ = nearBodies();
-    exchangeGhosts(Stage::BeforeBodies);
+    if (pending_) {
+      completePending();
+      exchangeGhosts(Stage::NearRest);
+    } else {
+      exchangeGhosts(Stage::BeforeBodies);
+    }
     local_.prepare();
   }
-  void advance() { local_.advance(); }
+  /// The step t_n -> t_n+1; the crossing part of the next exchange is posted on the way (header).
+  void advance() {
+    if (place_.ranks == 1 || !local_.lattice().stepsPlanes()) return local_.advance();
+    std::size_t boundary = 0;
+    const auto parts = boundaryPlanesFirst(boundary);
+    local_.advancePlanes(parts, [this, boundary](std::size_t k, auto& next) {
+      if (k + 1 == boundary) postCrossing(next);
+    });
+  }
   /// The ghost planes again (collective): before a scan of the whole local block.
-  void refreshGhosts() { exchangeGhosts(Stage::Whole); }
+  void refreshGhosts() {
+    completePending();
+    exchangeGhosts(Stage::Whole);
+  }
   /// This rank's piece of a flow snapshot of the whole grid (src/parallel/SlabPiece.hpp), or
   /// nothing when the sampling of the whole grid is empty (the same on every rank). Collective:
   /// the ghost planes are refreshed first.
@@ -148,8 +178,11 @@ class SlabBodyFlow {
     return computeFlowFields<T>(local_.lattice().space(), local_.lattice().state(), {0, 0, 0}, {b.nx, b.ny, b.nz},
                                 piece, units);
   }
+  /// Saves or loads the state between steps: a posted exchange is completed first, and a
+  /// loaded state exchanges both parts in its first prepare().
   template <class Ar>
   void checkpoint(Ar& ar) {
+    completePending();
     local_.checkpoint(ar);
   }
 
@@ -174,9 +207,10 @@ class SlabBodyFlow {
   }
 
   /// What an exchange carries: before the bodies move, the 9 crossing populations of the whole
-  /// plane and the other 18 near the bodies; after the refill, all 27 near the bodies; whole
-  /// planes before a scan of the block.
-  enum class Stage { BeforeBodies, AfterRefill, Whole };
+  /// plane and the other 18 near the bodies (or the two apart: Crossing, posted in advance(),
+  /// and NearRest); after the refill, all 27 near the bodies; whole planes before a scan of the
+  /// block.
+  enum class Stage { BeforeBodies, Crossing, NearRest, AfterRefill, Whole };
 
   /// The bodies' bands at t_n in the whole block, widened by 2 cells in x and y (the refill and
   /// the bounce-back read one cell beyond the band); the same on every rank.
@@ -208,42 +242,90 @@ class SlabBodyFlow {
     auto crossing = plane, rest = near;
     crossing.dirs = ZCrossing::of(sign);
     rest.dirs = ZCrossing::notCrossing(sign);
+    if (stage == Stage::Crossing) return {{crossing}, 1};
+    if (stage == Stage::NearRest) return {{rest}, 1};
     return {{crossing, rest}, 2};
   }
   /// Packs (or unpacks) the segments of plane z into buffer[offset, ...); returns the values.
   template <bool Pack>
-  std::int64_t copyFace(const ExecSpace& space, Stage stage, int z, int sign, const Buffer& buffer,
-                        std::int64_t offset) {
+  std::int64_t copyFace(const ExecSpace& space, const typename Lattice::field_type& state, Stage stage, int z,
+                        int sign, const Buffer& buffer, std::int64_t offset) {
     std::int64_t n = 0;
     for (const auto& seg : segments(stage, z, sign)) {
-      kernels::copySegment<Pack, T>(space, local_.lattice().state(), seg, buffer, offset + n);
+      kernels::copySegment<Pack, T>(space, state, seg, buffer, offset + n);
       n += seg.length();
     }
     return n;
   }
 
-  /// Boundary planes to the neighbours, theirs into the ghosts (Stage says which populations).
-  void exchangeGhosts(Stage stage) {
-    if (place_.ranks == 1) return;
+  /// The own planes [g, g + planes) as plane ranges: the one next to each neighbour first (their
+  /// count in `boundary`), then the others (g = ghostBelow).
+  std::vector<std::pair<int, int>> boundaryPlanesFirst(std::size_t& boundary) const {
+    const int lo = place_.ghostBelow, hi = lo + place_.slab.planes;
+    std::vector<std::pair<int, int>> parts;
+    if (place_.ghostBelow) parts.push_back({lo, lo + 1});
+    if (place_.ghostAbove && (hi - 1 > lo || !place_.ghostBelow)) parts.push_back({hi - 1, hi});
+    boundary = parts.size();
+    const int m0 = place_.ghostBelow ? lo + 1 : lo, m1 = place_.ghostAbove ? hi - 1 : hi;
+    if (m1 > m0) parts.push_back({m0, m1});
+    return parts;
+  }
+  /// Values of one face buffer of `stage`.
+  std::int64_t faceValues(Stage stage) const {
+    std::int64_t face = 0;
+    for (const auto& seg : segments(stage, 0, 1)) face += seg.length();
+    return face;
+  }
+  /// Packs the own boundary planes of `state` and posts their exchange; returns the values sent.
+  std::int64_t beginExchange(Stage stage, const typename Lattice::field_type& state) {
     kernels::PhaseScope timed(kernels::Phase::Halo);
     ExecSpace space;
     const int top = place_.localPlanes() - 1;
-    std::int64_t face = 0;
-    for (const auto& seg : segments(stage, 0, 1)) face += seg.length();
-    if (place_.ghostBelow) copyFace<true>(space, stage, 1, -1, send_, 0);
-    if (place_.ghostAbove) copyFace<true>(space, stage, top - 1, +1, send_, face);
+    const std::int64_t face = faceValues(stage);
+    if (place_.ghostBelow) copyFace<true>(space, state, stage, 1, -1, send_, 0);
+    if (place_.ghostAbove) copyFace<true>(space, state, stage, top - 1, +1, send_, face);
     space.fence();
     const auto used = std::make_pair(std::int64_t(0), 2 * face);
     Kokkos::deep_copy(Kokkos::subview(sendHost_, used), Kokkos::subview(send_, used));
     exchange_.begin(sendHost_.data(), sendHost_.data() + face, recvHost_.data(), recvHost_.data() + face, int(face),
                     mpiType<T>());
+    const std::int64_t sent = face * (place_.ghostBelow + place_.ghostAbove);
+    haloValues_ += sent;
+    haloValuesTotal_ += sent;
+    return sent;
+  }
+  /// Waits for the exchange of `stage` and unpacks it into the ghost planes of the current state.
+  void finishExchange(Stage stage) {
+    kernels::PhaseScope timed(kernels::Phase::Halo);
+    ExecSpace space;
+    const int top = place_.localPlanes() - 1;
+    const std::int64_t face = faceValues(stage);
     exchange_.finish();
+    const auto used = std::make_pair(std::int64_t(0), 2 * face);
     Kokkos::deep_copy(Kokkos::subview(recv_, used), Kokkos::subview(recvHost_, used));
-    if (place_.ghostBelow) copyFace<false>(space, stage, 0, +1, recv_, 0);
-    if (place_.ghostAbove) copyFace<false>(space, stage, top, -1, recv_, face);
+    const auto& state = local_.lattice().state();
+    if (place_.ghostBelow) copyFace<false>(space, state, stage, 0, +1, recv_, 0);
+    if (place_.ghostAbove) copyFace<false>(space, state, stage, top, -1, recv_, face);
     space.fence();
-    haloValues_ += face * (place_.ghostBelow + place_.ghostAbove);
-    haloValuesTotal_ += face * (place_.ghostBelow + place_.ghostAbove);
+  }
+  /// Boundary planes to the neighbours, theirs into the ghosts (Stage says which populations).
+  void exchangeGhosts(Stage stage) {
+    if (place_.ranks == 1) return;
+    beginExchange(stage, local_.lattice().state());
+    finishExchange(stage);
+  }
+  /// The crossing part of the next step's exchange from `next` (the new state, still the
+  /// stream target), posted from advance() once the boundary planes are updated (the near-body
+  /// rectangle is not known before the next prepare()).
+  void postCrossing(const typename Lattice::field_type& next) {
+    crossingValues_ = beginExchange(Stage::Crossing, next);
+    pending_ = true;
+  }
+  /// Waits for a posted crossing exchange and unpacks it (nothing when none is posted).
+  void completePending() {
+    if (!pending_) return;
+    pending_ = false;
+    finishExchange(Stage::Crossing);
   }
 
   MPI_Comm comm_;
@@ -255,6 +337,8 @@ class SlabBodyFlow {
   Buffer send_, recv_;
   typename Buffer::HostMirror sendHost_, recvHost_;
   geometry::Band near_;           ///< nearBodies() of the current step
+  bool pending_ = false;          ///< a crossing exchange is posted (advance() to prepare())
+  std::int64_t crossingValues_ = 0;  ///< values of the posted crossing exchange
   std::int64_t haloValues_ = 0;   ///< values sent in the current step
   std::int64_t haloValuesTotal_ = 0;  ///< values sent in every exchange so far
 };
