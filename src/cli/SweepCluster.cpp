@@ -1,6 +1,7 @@
 #include "src/cli/SweepCluster.hpp"
 #include <fmt/format.h>
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <ostream>
 #include <stdexcept>
@@ -24,8 +25,9 @@ std::string shellQuoted(const std::string& s) {
 }
 
 /// The refusal of a rank count `wingbeat run` cannot use: several ranks per member need a build
-/// with MPI and members that run on several ranks (one uniform LBM grid, src/run/RankedRun.hpp);
-/// otherwise more ranks would run the same member several times into one folder.
+/// with MPI and members that run on that many ranks (every check of the run, the split over
+/// the ranks included: src/run/CaseCheck.hpp); otherwise more ranks would run the same member
+/// several times into one folder, or every task would stop at its start.
 void checkRanksPerCase(int ranks, const SweepPlan& plan) {
   if (ranks < 1)
     throw std::invalid_argument(fmt::format("--ranks-per-case {}: must be at least 1", ranks));
@@ -37,14 +39,14 @@ void checkRanksPerCase(int ranks, const SweepPlan& plan) {
       ranks));
 #endif
   for (std::size_t i = 0; i < plan.texts.size(); ++i) {
-    auto r = CaseReader::fromString(plan.texts[i], plan.cases[i].dirName);
-    const bool lbm = r.string("case.backend", std::string("lbm"), {"lbm", "quasi-steady"}) == "lbm";
-    const auto levels = r.integer("lbm.levels", 1);
-    if (!lbm || levels > 1)
-      throw std::invalid_argument(fmt::format(
-          "--ranks-per-case {}: member {} {}; only one uniform LBM grid (lbm.levels = 1) runs on several ranks. "
-          "Give --ranks-per-case 1 and use --threads for the cores of each task",
-          ranks, plan.cases[i].dirName, lbm ? "has nested grids" : "uses the quasi-steady backend"));
+    try {
+      checkCaseText(plan.texts[i], (std::filesystem::absolute(plan.outDir) / plan.cases[i].dirName / "case.toml").string(),
+                    1, ranks);
+    } catch (const CaseError& e) {
+      throw std::invalid_argument(fmt::format("--ranks-per-case {}: member {}: {}. Give fewer ranks per case, or 1 "
+                                              "and --threads for the cores of each task",
+                                              ranks, plan.cases[i].dirName, e.what()));
+    }
   }
 }
 

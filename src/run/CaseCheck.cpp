@@ -6,13 +6,13 @@
 
 namespace wingbeat {
 
-void checkCaseText(const std::string& text, const std::string& path, int threads) {
+void checkCaseText(const std::string& text, const std::string& path, int threads, int ranks) {
   auto reader = CaseReader::fromString(text, path);
   const std::string kind = reader.string("case.kind", std::nullopt, {"flapping", "taylor-green"});
   if (kind == "flapping") {
     const auto c = FlappingCase::read(reader, path);
     reader.finish();
-    checkFlappingCase(c, threads);
+    checkFlappingCase(c, threads, ranks);
     return;
   }
   const auto c = TaylorGreenCase::read(reader);

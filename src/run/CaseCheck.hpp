@@ -7,7 +7,8 @@
 
 namespace wingbeat {
 
-/// `text` is a case file that would live at `path` (relative file names resolve from there).
-void checkCaseText(const std::string& text, const std::string& path, int threads);
+/// `text` is a case file that would live at `path` (relative file names resolve from there);
+/// ranks > 0: a flapping case is also checked for a run on that many MPI ranks.
+void checkCaseText(const std::string& text, const std::string& path, int threads, int ranks = 0);
 
 }  // namespace wingbeat

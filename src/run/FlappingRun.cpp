@@ -245,7 +245,8 @@ Plan planRun(const FlappingCase& c, const RunOptions& opt) {
                                   opt.outDir));
     p.dir = opt.restartDir;
   }
-  refuseOnSeveralRanks(c, p.uniform ? p.uniform->frame.box.nz : 0, p.nested ? &p.nested->spec : nullptr);
+  refuseOnRanks(c, opt.ranks > 0 ? opt.ranks : parallel::worldSize(), p.uniform ? p.uniform->frame.box.nz : 0,
+                p.nested ? &p.nested->spec : nullptr);
   p.vtkDir = p.dir / "vtk";
   p.dir = rankDirectory(p.dir);
   return p;
@@ -834,9 +835,10 @@ void addRankAgreement(nlohmann::json& j, double theta_rad, bool quiet) {
 
 }  // namespace
 
-void checkFlappingCase(const FlappingCase& c, int threads) {
+void checkFlappingCase(const FlappingCase& c, int threads, int ranks) {
   RunOptions opt;
   opt.threads = threads;
+  opt.ranks = ranks;
   (void)planRun(c, opt);
 }
 

@@ -32,6 +32,9 @@ struct RunOptions {
   int threads = 1;         ///< host threads (for the run-time estimate)
   /// > 0: stop after this many coupling steps, no cycle averages (status "stopped"; bench).
   long maxSteps = 0;
+  /// > 0: check the case as if it ran on this many MPI ranks (sweep --ranks-per-case);
+  /// 0: the ranks this process runs with.
+  int ranks = 0;
 };
 
 /// Headline numbers of a finished run (also in summary.json).
@@ -43,9 +46,10 @@ struct RunResult {
 };
 
 /// Every check of runFlappingCase that needs no output folder (planform and CSV contents,
-/// inertia, hinge table, tau, memory); throws CaseError. Used by `wingbeat sweep` before it
-/// runs any case.
-void checkFlappingCase(const FlappingCase& c, int threads);
+/// inertia, hinge table, tau, memory, and the split over `ranks` MPI ranks when > 0, else
+/// over the ranks of this process); throws CaseError. Used by `wingbeat sweep` before it runs
+/// any case.
+void checkFlappingCase(const FlappingCase& c, int threads, int ranks = 0);
 
 /// Throws CaseError for inputs that cannot run, before anything is written.
 RunResult runFlappingCase(const FlappingCase& c, const RunOptions& opt);

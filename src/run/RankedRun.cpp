@@ -20,14 +20,14 @@ namespace {
 /// and their flow snapshots are written in pieces at stride 1 only (a coarser output cell
 /// could straddle a cut of a finer level).
 template <class Refuse>
-void refuseNestedSplit(const FlappingCase& c, const kernels::refinement::HierarchySpec& spec, const Refuse& refuse) {
+void refuseNestedSplit(const FlappingCase& c, const kernels::refinement::HierarchySpec& spec, int ranks,
+                       const Refuse& refuse) {
   if (slabGranule(c) > 1)
     refuse(fmt::format("flow snapshots of nested grids on several ranks are written at output.vtk_stride = 1 only "
                        "(it is {}); set output.vtk_stride = 1, or output.vtk_every_periods = 0, or run on one rank",
                        c.vtkStride));
   try {
-    (void)parallel::sliceHierarchy(spec, parallel::costBalancedSlabs(parallel::nestedPlaneCost(spec),
-                                                                     parallel::worldSize()));
+    (void)parallel::sliceHierarchy(spec, parallel::costBalancedSlabs(parallel::nestedPlaneCost(spec), ranks));
   } catch (const std::invalid_argument& e) {
     refuse(fmt::format("the nested grids cannot be split: {}", e.what()));
   }
@@ -35,8 +35,7 @@ void refuseNestedSplit(const FlappingCase& c, const kernels::refinement::Hierarc
 
 }  // namespace
 
-void refuseOnSeveralRanks(const FlappingCase& c, int zPlanes, const kernels::refinement::HierarchySpec* nested) {
-  const int n = parallel::worldSize();
+void refuseOnRanks(const FlappingCase& c, int n, int zPlanes, const kernels::refinement::HierarchySpec* nested) {
   if (n == 1) return;
   const auto refuse = [&](const std::string& why) {
     throw CaseError(fmt::format("{}: {} ranks: {}", c.sourcePath, n, why));
@@ -45,7 +44,7 @@ void refuseOnSeveralRanks(const FlappingCase& c, int zPlanes, const kernels::ref
   if (c.checkpointEveryMinutes > 0)
     refuse("output.checkpoint_every_minutes would checkpoint the ranks at different steps; use "
            "output.checkpoint_every_periods");
-  if (nested) return refuseNestedSplit(c, *nested, refuse);
+  if (nested) return refuseNestedSplit(c, *nested, n, refuse);
   const int granule = slabGranule(c), groups = (zPlanes + granule - 1) / granule;
   if (zPlanes < n)
     refuse(fmt::format("the grid has {} planes along z and each rank needs at least one; use at most {} ranks",

@@ -27,10 +27,10 @@ namespace wingbeat {
 /// output cell lies on one rank (src/parallel/SlabPiece.hpp); else 1.
 int slabGranule(const FlappingCase& c);
 
-/// Throws CaseError for what a run on several ranks cannot do (nothing with one rank).
+/// Throws CaseError for what a run on `ranks` ranks cannot do (nothing with one rank).
 /// zPlanes: planes of the uniform grid along z (0: no uniform grid); nested: the hierarchy of
 /// nested grids (null: none), which must split over the ranks (src/parallel/HierarchySlices.hpp).
-void refuseOnSeveralRanks(const FlappingCase& c, int zPlanes, const kernels::refinement::HierarchySpec* nested);
+void refuseOnRanks(const FlappingCase& c, int ranks, int zPlanes, const kernels::refinement::HierarchySpec* nested);
 
 /// The folder of this rank's files: `dir` itself on rank 0, dir/ranks/<rank> otherwise.
 std::filesystem::path rankDirectory(const std::filesystem::path& dir);

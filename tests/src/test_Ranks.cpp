@@ -1,10 +1,14 @@
 // Tests: src/parallel/Ranks.hpp and src/run/RankedRun.hpp on one process (the test binaries are
 // not started by an MPI launcher): the process is the only rank, the collectives return their
 // argument, rank 0's folder is the run folder itself, nothing a run on one rank does is
-// refused, and a failure in openOnRootFirst reaches the caller. The several-rank behaviour runs
-// under mpirun in tests/parallel (label mpi).
+// refused, and a failure in openOnRootFirst reaches the caller; for a run on several ranks,
+// what they cannot do is refused with the reason named (wall-clock checkpoints, more ranks than
+// planes, nested grids whose slabs would be thinner than the overlaps, their snapshots at a
+// stride > 1). The several-rank runs themselves run under mpirun in tests/parallel (label mpi).
 #include <gtest/gtest.h>
 #include <stdexcept>
+#include <string>
+#include "kernels/refinement/HierarchySpec.hpp"
 #include "src/case/CaseReader.hpp"
 #include "src/parallel/Ranks.hpp"
 #include "src/run/RankedRun.hpp"
@@ -32,7 +36,7 @@ TEST(Ranks, OneRankKeepsTheRunFolderAndRefusesNothing) {
   FlappingCase c;
   c.levels = 3;
   c.checkpointEveryMinutes = 5;
-  EXPECT_NO_THROW(refuseOnSeveralRanks(c, 1, nullptr));
+  EXPECT_NO_THROW(refuseOnRanks(c, 1, 1, nullptr));
 }
 
 TEST(Ranks, OpenOnRootFirstPassesTheFailureOn) {
@@ -40,4 +44,51 @@ TEST(Ranks, OpenOnRootFirstPassesTheFailureOn) {
   openOnRootFirst([&] { ++calls; });
   EXPECT_EQ(calls, 1);
   EXPECT_THROW(openOnRootFirst([] { throw CaseError("refused"); }), CaseError);
+}
+
+namespace {
+
+/// Why refuseOnRanks refuses ("" when it does not).
+std::string refusal(const FlappingCase& c, int ranks, int zPlanes, const kernels::refinement::HierarchySpec* nested) {
+  try {
+    refuseOnRanks(c, ranks, zPlanes, nested);
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// Two levels in a walled 12 x 12 x 24 box, the finer 4 parent cells inside on z.
+kernels::refinement::HierarchySpec twoLevels() {
+  kernels::refinement::HierarchySpec s;
+  s.levels.resize(2);
+  s.levels[0].n[0] = s.levels[0].n[1] = 12;
+  s.levels[0].n[2] = 24;
+  s.levels[1].origin[0] = s.levels[1].origin[1] = 3;
+  s.levels[1].origin[2] = 4;
+  s.levels[1].n[0] = s.levels[1].n[1] = 12;
+  s.levels[1].n[2] = 32;
+  for (auto& k : s.faces.kind) k = kernels::FaceKind::Wall;
+  return s;
+}
+
+}  // namespace
+
+TEST(Ranks, SeveralRanksRefuseWhatTheyCannotDoWithTheReason) {
+  FlappingCase c;
+  c.sourcePath = "case.toml";
+  EXPECT_EQ(refusal(c, 2, 10, nullptr), "");
+  EXPECT_NE(refusal(c, 11, 10, nullptr).find("at most 10 ranks"), std::string::npos);
+  c.checkpointEveryMinutes = 5;
+  EXPECT_NE(refusal(c, 2, 10, nullptr).find("checkpoint_every_minutes"), std::string::npos);
+  c.checkpointEveryMinutes = 0;
+  const auto spec = twoLevels();
+  EXPECT_EQ(refusal(c, 2, 0, &spec), "");
+  EXPECT_EQ(refusal(c, 3, 0, &spec), "");
+  EXPECT_NE(refusal(c, 7, 0, &spec).find("cannot be split"), std::string::npos) << refusal(c, 7, 0, &spec);
+  c.vtkEveryPeriods = 0.5;
+  EXPECT_EQ(refusal(c, 2, 0, &spec), "");
+  c.vtkStride = 2;
+  EXPECT_NE(refusal(c, 2, 0, &spec).find("vtk_stride = 1 only"), std::string::npos);
+  EXPECT_EQ(refusal(c, 1, 0, &spec), "");
 }

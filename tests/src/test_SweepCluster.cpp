@@ -1,7 +1,8 @@
 // Tests: src/cli/SweepCluster (`wingbeat sweep --emit-slurm / --collect`). The job-array script
 // names every member folder exactly once (its member list is the sweep's product, in order) and
 // its array range covers the list; several ranks per member are refused for members that cannot
-// run on several ranks (nested grids, quasi-steady) and in a build without MPI.
+// run on that many ranks (quasi-steady; nested grids on more ranks than their overlaps allow)
+// and in a build without MPI.
 // End to end with the real executable and the quasi-steady backend: the script itself (run by
 // bash with SLURM_ARRAY_TASK_ID, as SLURM would) runs two of three members, --collect then
 // tabulates those two with the numbers of their own summary.json and counts the third missing;
@@ -156,7 +157,7 @@ TEST(SweepCluster, CollectTabulatesFinishedAndCountsMissing) {
   fs::remove_all(d);
 }
 
-TEST(SweepCluster, SeveralRanksPerMemberForUniformLbmMembersOnly) {
+TEST(SweepCluster, SeveralRanksPerMemberOnlyWhereTheMembersSplit) {
   const fs::path d = freshDir("wingbeat_slurm_ranks");
   const std::string tiny = std::string(WINGBEAT_SOURCE_DIR) + "/tests/parallel/tiny_flapping.toml";
   SweepOptions opt;
@@ -172,8 +173,21 @@ TEST(SweepCluster, SeveralRanksPerMemberForUniformLbmMembersOnly) {
 #else
   EXPECT_THROW(emitSlurm(opt, (d / "job.sh").string(), 2, 1, "/x", log), std::invalid_argument);
 #endif
-  opt.set = {"hinge.k_h=1e-6,2e-6", "lbm.levels=2"};  // nested members cannot be split
+  opt.set = {"hinge.k_h=1e-6,2e-6", "lbm.levels=2"};  // nested members split over 2 ranks
   opt.outDir = (d / "nested").string();
-  EXPECT_THROW(emitSlurm(opt, (d / "job2.sh").string(), 2, 1, "/x", log), std::invalid_argument);
+#if defined(WINGBEAT_HAVE_MPI)
+  EXPECT_NO_THROW(emitSlurm(opt, (d / "job2.sh").string(), 2, 1, "/x", log));
+  // but not over 8: their slabs would be thinner than the nested grids' overlaps
+  opt.outDir = (d / "nested8").string();
+  try {
+    emitSlurm(opt, (d / "job3.sh").string(), 8, 1, "/x", log);
+    ADD_FAILURE() << "8 ranks per nested member accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be split"), std::string::npos) << e.what();
+  }
+#endif
+  opt.set = {"hinge.k_h=1e-6,2e-6", "case.backend=\"quasi-steady\""};  // one process only
+  opt.outDir = (d / "qs").string();
+  EXPECT_THROW(emitSlurm(opt, (d / "job4.sh").string(), 2, 1, "/x", log), std::invalid_argument);
   fs::remove_all(d);
 }
