@@ -18,16 +18,22 @@ using namespace wingbeat::kernels;
 
 namespace {
 
+/// Every stored value of `a` uniform in [-0.02, 0.02] (deviations from the weights).
+template <class Field>
+void randomState(Field& a, unsigned seed) {
+  auto h = Kokkos::create_mirror_view(a.storage);
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<double> u(-0.02, 0.02);
+  for (std::size_t i = 0; i < h.extent(0); ++i) h(i) = typename Field::value_type(u(g));
+  Kokkos::deep_copy(a.storage, h);
+}
+
 template <class T>
 double splitMinusReference(const Box& b, const FaceSet& faces, bool sponge) {
   using Exec = Kokkos::DefaultExecutionSpace;
   using Mem = Exec::memory_space;
   PdfField<T, Mem> a("a", b), ref("ref", b), out("out", b);
-  auto h = Kokkos::create_mirror_view(a.storage);
-  std::mt19937 g(3);
-  std::uniform_real_distribution<double> u(-0.02, 0.02);
-  for (std::size_t i = 0; i < h.extent(0); ++i) h(i) = T(u(g));
-  Kokkos::deep_copy(a.storage, h);
+  randomState(a, 3);
   CollisionParams<T> p;
   p.omega = T(1.0 / 0.57);
   SpongeSpec ss;
@@ -119,11 +125,7 @@ TEST(FaceStep, PlaneRangesGiveTheWholeStepBitForBit) {
     const Box b{19, 7, 8};
     const FaceSet faces = mixedFaces(px);
     PdfField<T, Mem> a("a", b), whole("whole", b), parts("parts", b);
-    auto h = Kokkos::create_mirror_view(a.storage);
-    std::mt19937 g(5);
-    std::uniform_real_distribution<double> u(-0.02, 0.02);
-    for (std::size_t i = 0; i < h.extent(0); ++i) h(i) = T(u(g));
-    Kokkos::deep_copy(a.storage, h);
+    randomState(a, 5);
     Kokkos::deep_copy(parts.storage, T(7));
     CollisionParams<T> p;
     p.omega = T(1.0 / 0.57);

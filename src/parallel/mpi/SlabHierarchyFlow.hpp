@@ -14,8 +14,8 @@
 // The link and refill sums go through one MPI_Allreduce per finest step, so every rank holds
 // the whole body's loads and integrates the same pitch ODE from them (src/run/FlappingRun.cpp
 // checks theta across ranks at the end). Without bodies the owned populations are the
-// single-process ones bit for bit (wingbeat_mpi nested --verify); with bodies the load sums
-// are added in another order, so loads and theta agree to round-off. The absorbing layer is the
+// single-process ones bit for bit (wingbeat_mpi nested, src/parallel/mpi/MpiNestedCheck.hpp);
+// with bodies the load sums are added in another order, so loads and theta agree to round-off. The absorbing layer is the
 // whole block's cut to the local planes (src/parallel/SpongeSlab.hpp). A flow snapshot is written
 // in pieces, one per rank and level, each computed from the rank's own planes and its overlap
 // (stride 1: an output cell is one node, so no cut splits one). One rank: the local
@@ -49,7 +49,6 @@ class SlabHierarchyFlow {
   using Local = NestedBodyFlow<T, ExecSpace>;
   using Hierarchy = typename Local::Hierarchy;
   using Buffer = Kokkos::View<T*, Mem>;
-  using IndexView = Kokkos::View<int*, Mem>;
 
   /// `spec` and origin0_m describe the whole hierarchy (as for NestedBodyFlow); the slabs are
   /// cost-balanced over the ranks of `comm`. Throws std::invalid_argument (HierarchySlices.hpp)
@@ -65,7 +64,7 @@ class SlabHierarchyFlow {
     auto& h = local_.hierarchy();
     const int L = h.finest();
     if (spec.sponge.cells > 0)
-      h.setSpongeProfile(spongeOfPlanes<T, Mem>(Box0(spec), spec.faces, spec.sponge, slice_.levels[0].lo,
+      h.setSpongeProfile(spongeOfPlanes<T, Mem>(levelZeroBox(spec), spec.faces, spec.sponge, slice_.levels[0].lo,
                                                 slice_.levels[0].hi - slice_.levels[0].lo));
     auto& bodiesOfBlock = local_.bodies();
     const auto own = ownedBlockPlanes(L);
@@ -143,7 +142,7 @@ class SlabHierarchyFlow {
   }
 
  private:
-  static kernels::Box Box0(const kernels::refinement::HierarchySpec& s) {
+  static kernels::Box levelZeroBox(const kernels::refinement::HierarchySpec& s) {
     return {s.levels[0].n[0], s.levels[0].n[1], s.levels[0].n[2]};
   }
   static int ranksOf(MPI_Comm comm) {
