@@ -36,7 +36,7 @@ class NestedBodyFlow {
                  double dt0_s, double rho0_kgm3, std::vector<BodySpec> bodies, const PlateTreatment& plates = {},
                  bool checkInside = true)
       : h_(spec), origin0_(origin0_m), dx0_(dx0_m), dt0_(dt0_s),
-        coupling_(finestFrame(spec, origin0_m, dx0_m, dt0_s), std::array<bool, 3>{false, false, false}, rho0_kgm3,
+        coupling_(finestFrameOf(spec, origin0_m, dx0_m, dt0_s), std::array<bool, 3>{false, false, false}, rho0_kgm3,
                   checkInside ? inside(spec, origin0_m, dx0_m, dt0_s, std::move(bodies)) : std::move(bodies),
                   h_.space(), plates) {}
   NestedBodyFlow(const NestedBodyFlow&) = delete;
@@ -89,28 +89,10 @@ class NestedBodyFlow {
   /// True when every level is at the same time (between level-0 steps).
   bool levelsAligned() const { return h_.finestSteps() % (std::int64_t(1) << h_.finest()) == 0; }
 
-  /// The bodies, each inside the finest level's active region with its link band at t = 0;
-  /// else std::invalid_argument.
-  static std::vector<BodySpec> inside(const kernels::refinement::HierarchySpec& spec, const Eigen::Vector3d& o,
-                                      double dx0, double dt0, std::vector<BodySpec> bodies) {
-    const auto f = finestFrame(spec, o, dx0, dt0);
-    const int lo = spec.levels.size() > 1 ? kernels::refinement::Nest::ghost : 0;
-    for (const auto& b : bodies) {
-      const auto band = b.shape.band(b.motion(0.0).pose, f);
-      const int hi[3] = {f.box.nx - lo, f.box.ny - lo, f.box.nz - lo};
-      for (int d = 0; d < 3; ++d)
-        if (band.lo[d] < lo || band.hi[d] > hi[d])
-          throw std::invalid_argument("NestedBodyFlow: a body is not inside the finest level (axis " +
-                                      std::to_string(d) + "); enlarge the finest box");
-    }
-    return bodies;
-  }
-
- private:
   /// The finest level's frame from the spec alone (its block cell (0, 0, 0) centred as
   /// GridHierarchy::cellCentre places it).
-  static geometry::LatticeFrame finestFrame(const kernels::refinement::HierarchySpec& spec, const Eigen::Vector3d& o,
-                                            double dx0, double dt0) {
+  static geometry::LatticeFrame finestFrameOf(const kernels::refinement::HierarchySpec& spec, const Eigen::Vector3d& o,
+                                              double dx0, double dt0) {
     const int L = int(spec.levels.size()) - 1, pad = L > 0 ? kernels::refinement::Nest::ghost : 0;
     const auto& n = spec.levels[L].n;
     geometry::LatticeFrame f;
@@ -125,6 +107,24 @@ class NestedBodyFlow {
     return f;
   }
 
+  /// The bodies, each inside the finest level's active region with its link band at t = 0;
+  /// else std::invalid_argument.
+  static std::vector<BodySpec> inside(const kernels::refinement::HierarchySpec& spec, const Eigen::Vector3d& o,
+                                      double dx0, double dt0, std::vector<BodySpec> bodies) {
+    const auto f = finestFrameOf(spec, o, dx0, dt0);
+    const int lo = spec.levels.size() > 1 ? kernels::refinement::Nest::ghost : 0;
+    for (const auto& b : bodies) {
+      const auto band = b.shape.band(b.motion(0.0).pose, f);
+      const int hi[3] = {f.box.nx - lo, f.box.ny - lo, f.box.nz - lo};
+      for (int d = 0; d < 3; ++d)
+        if (band.lo[d] < lo || band.hi[d] > hi[d])
+          throw std::invalid_argument("NestedBodyFlow: a body is not inside the finest level (axis " +
+                                      std::to_string(d) + "); enlarge the finest box");
+    }
+    return bodies;
+  }
+
+ private:
   Hierarchy h_;
   Eigen::Vector3d origin0_;
   double dx0_, dt0_;

@@ -102,6 +102,18 @@ std::vector<double> nestedPlaneCost(const HierarchySpec& spec) {
   return cost;
 }
 
+std::vector<Slab> nestedSlabs(const HierarchySpec& spec, int ranks) {
+  if (ranks == 1) return costBalancedSlabs(nestedPlaneCost(spec), 1);
+  // the cuts inside the finest level's level-0 planes: then every rank owns cells of every level
+  const int L = int(spec.levels.size()) - 1;
+  const auto start = levelStarts(spec);
+  SlabLimits limits;
+  limits.minPlanes = overlapPlanes(0, L);
+  limits.firstCut = (start[L] >> L) + 1;                        // past the first finest plane
+  limits.lastCut = (start[L] + spec.levels[L].n[2] - 1) >> L;  // the last finest plane
+  return costBalancedSlabs(nestedPlaneCost(spec), ranks, limits);
+}
+
 std::vector<HierarchySlice> sliceHierarchy(const HierarchySpec& spec, const std::vector<Slab>& slabs) {
   const int R = int(slabs.size());
   refuseUnsplittable(spec, R);

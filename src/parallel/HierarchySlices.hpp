@@ -49,8 +49,13 @@ int overlapPlanes(int level, int finest);
 /// level-0 step (the level's block, ring included).
 std::vector<double> nestedPlaneCost(const kernels::refinement::HierarchySpec& spec);
 
-/// Every rank's slice, slabs from costBalancedSlabs(nestedPlaneCost(spec), ranks). Throws
-/// std::invalid_argument for what cannot be split (header), naming the rank and the level.
+/// The slabs of `ranks` ranks: cost-balanced by nestedPlaneCost, each at least the level-0
+/// overlap thick, every cut inside the finest level's planes (so every rank owns cells of every
+/// level); one rank: the whole block. Throws std::invalid_argument when no split fits.
+std::vector<Slab> nestedSlabs(const kernels::refinement::HierarchySpec& spec, int ranks);
+
+/// Every rank's slice of `slabs` (from nestedSlabs). Throws std::invalid_argument for what
+/// cannot be split (header), naming the rank and the level.
 std::vector<HierarchySlice> sliceHierarchy(const kernels::refinement::HierarchySpec& spec,
                                            const std::vector<Slab>& slabs);
 

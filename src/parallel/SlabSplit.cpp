@@ -2,19 +2,43 @@
 #include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <stdexcept>
 
 namespace wingbeat::parallel {
 
 std::vector<Slab> costBalancedSlabs(const std::vector<double>& planeCost, int ranks) {
-  const int n = int(planeCost.size());
+  return costBalancedSlabs(planeCost, ranks, SlabLimits{});
+}
+
+namespace {
+
+/// The most ranks whose cuts fit: R - 1 cuts m apart in lo .. hi (lo >= m, hi <= n - m).
+int mostRanks(int n, const SlabLimits& l) {
+  const int m = l.minPlanes, lo = std::max(l.firstCut, m), hi = std::min(l.lastCut, n - m);
+  return hi < lo ? 1 : 2 + (hi - lo) / m;
+}
+
+}  // namespace
+
+std::vector<Slab> costBalancedSlabs(const std::vector<double>& planeCost, int ranks, const SlabLimits& limits) {
+  const int n = int(planeCost.size()), m = limits.minPlanes;
   if (ranks < 1) throw std::invalid_argument(fmt::format("{} ranks: need at least 1", ranks));
-  if (ranks > n)
+  if (m < 1) throw std::invalid_argument(fmt::format("at least {} planes per slab: must be >= 1", m));
+  const bool plain = limits.firstCut <= m && limits.lastCut >= n - m;
+  const int most = std::min(n / m, mostRanks(n, limits));
+  if (ranks > most && plain)
     throw std::invalid_argument(fmt::format(
-        "{} ranks for a block of {} planes along the split axis: each rank needs at least one plane, so at most "
+        "{} ranks for a block of {} planes along the split axis: each rank needs at least {}, so at most "
         "{} ranks; run with fewer ranks (mpirun -np {}) or a larger block",
-        ranks, n, n, n));
+        ranks, n, m == 1 ? std::string("one plane") : fmt::format("{} planes (the overlaps of the nested grids)", m),
+        most, most));
+  if (ranks > most)
+    throw std::invalid_argument(fmt::format(
+        "{} ranks: the cuts must lie in planes {} .. {} (inside the finest level) and leave at least {} planes to "
+        "each rank, so at most {} ranks; run with fewer ranks (mpirun -np {}) or a deeper finest level",
+        ranks, std::max(limits.firstCut, m), std::min(limits.lastCut, n - m), m, most, most));
   std::vector<double> prefix(n + 1, 0.0);  // prefix[i] = cost of planes 0 .. i-1
   for (int i = 0; i < n; ++i) {
     if (!(planeCost[i] > 0.0)) throw std::invalid_argument(fmt::format("plane {} has cost {}: must be > 0", i, planeCost[i]));
@@ -24,9 +48,11 @@ std::vector<Slab> costBalancedSlabs(const std::vector<double>& planeCost, int ra
   cut[ranks] = n;
   for (int k = 1; k < ranks; ++k) {
     const double target = prefix[n] * k / ranks;
-    // nearest plane boundary to the target, leaving one plane to each slab before and after
-    int best = cut[k - 1] + 1;
-    for (int i = best; i <= n - (ranks - k); ++i)
+    // nearest plane boundary to the target inside the limits, leaving m planes to each slab
+    // before and after
+    int best = std::max(cut[k - 1] + m, limits.firstCut);
+    const int last = std::min(n - m * (ranks - k), limits.lastCut - m * (ranks - 1 - k));
+    for (int i = best; i <= last; ++i)
       if (std::abs(prefix[i] - target) < std::abs(prefix[best] - target)) best = i;
     cut[k] = best;
   }

@@ -22,6 +22,18 @@ struct Slab {
 /// the largest rank count the block allows.
 std::vector<Slab> costBalancedSlabs(const std::vector<double>& planeCost, int ranks);
 
+/// Limits on the cuts of a split: every slab at least minPlanes thick, every cut (the first
+/// plane of slabs 1 .. P-1) in firstCut .. lastCut.
+struct SlabLimits {
+  int minPlanes = 1;
+  int firstCut = 0, lastCut = 1 << 30;
+};
+
+/// The same split within `limits` (a decomposed nested hierarchy: slabs as thick as its
+/// overlaps, cuts inside its finest level, src/parallel/HierarchySlices.hpp). Throws
+/// std::invalid_argument when no split fits, naming the largest rank count that does.
+std::vector<Slab> costBalancedSlabs(const std::vector<double>& planeCost, int ranks, const SlabLimits& limits);
+
 /// The same split with every cut on a multiple of `granule` planes (the last slab ends at the
 /// last plane): a flow snapshot that averages granule^3 nodes per output cell then finds each
 /// cell's nodes on one rank. Throws std::invalid_argument when granule < 1 or the ranks

@@ -409,14 +409,14 @@ void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotW
 /// shares of the cost), in the grid's JSON and on the terminal.
 void addSlabs(const FlappingCase& c, const Plan& p, nlohmann::json& grid, bool quiet) {
   if (parallel::worldSize() == 1) return;
-  std::vector<double> cost;
+  std::vector<parallel::Slab> slabs;
   if (p.uniform) {
     const auto& b = p.uniform->frame.box;
-    cost = parallel::uniformPlaneCost(b.nz, b.nx, b.ny);
+    slabs = parallel::costBalancedSlabs(parallel::uniformPlaneCost(b.nz, b.nx, b.ny), parallel::worldSize(),
+                                        slabGranule(c));
   } else {
-    cost = parallel::nestedPlaneCost(p.nested->spec);
+    slabs = parallel::nestedSlabs(p.nested->spec, parallel::worldSize());
   }
-  const auto slabs = parallel::costBalancedSlabs(cost, parallel::worldSize(), slabGranule(c));
   grid["ranks"] = parallel::worldSize();
   for (const auto& s : slabs) grid["slab_planes"].push_back(s.planes);
   if (!quiet) fmt::print("{} ranks, z slabs:\n{}", parallel::worldSize(), parallel::describeSlabs(slabs));

@@ -27,7 +27,7 @@ void refuseNestedSplit(const FlappingCase& c, const kernels::refinement::Hierarc
                        "(it is {}); set output.vtk_stride = 1, or output.vtk_every_periods = 0, or run on one rank",
                        c.vtkStride));
   try {
-    (void)parallel::sliceHierarchy(spec, parallel::costBalancedSlabs(parallel::nestedPlaneCost(spec), ranks));
+    (void)parallel::sliceHierarchy(spec, parallel::nestedSlabs(spec, ranks));
   } catch (const std::invalid_argument& e) {
     refuse(fmt::format("the nested grids cannot be split: {}", e.what()));
   }

@@ -49,8 +49,11 @@ set_tests_properties(mpi.TooManyRanksRefused PROPERTIES PASS_REGULAR_EXPRESSION 
 # with the single-process snapshots (compare_ranks.py states the criteria). The two-level
 # variant tiny_nested.toml on 2 ranks (and continued from its checkpoints) and on 3 ranks
 # (9 + 4 + 9 level-0 planes): the wing and the finer level cross the cuts; snapshots at stride
-# 1, one piece per rank and level, blanking included. On 4 ranks its slabs are thinner than the
-# level-0 overlap: refused with exit 2 before anything is written.
+# 1, one piece per rank and level, blanking included. nested_three_levels.toml (3 levels) on 3
+# ranks: the wing stays on the middle rank (16 + 4 + 16 planes), the others find almost no
+# links but take part in every exchange. On 4 ranks the cuts, which must lie inside
+# the finest level (level-0 planes 8 .. 14) 4 planes apart (the level-0 overlap), do not fit:
+# refused with exit 2 before anything is written.
 function(wingbeat_mpi_run_test name np case)
   add_test(NAME ${name}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.py $<TARGET_FILE:wingbeat>
@@ -64,6 +67,7 @@ wingbeat_mpi_run_test(mpi.FlappingTwoRanksMatchOneProcessAndRestart 2 tiny_flapp
 wingbeat_mpi_run_test(mpi.FlappingThreeRanksUnevenMatchOneProcess 3 tiny_flapping.toml --vtk-stride 2)
 wingbeat_mpi_run_test(mpi.FlappingNestedTwoRanksMatchOneProcessAndRestart 2 tiny_nested.toml --restart --vtk-stride 1)
 wingbeat_mpi_run_test(mpi.FlappingNestedThreeRanksMatchOneProcess 3 tiny_nested.toml --vtk-stride 1)
+wingbeat_mpi_run_test(mpi.FlappingNestedWingOnOneRankOfThree 3 nested_three_levels.toml --vtk-stride 1)
 
 # `wingbeat bench --scaling --ranks 1,2` (src/bench/ScalingBench.hpp): the tiny case on 1 and 2
 # ranks through mpirun with the flags above; the CSV's ranks rows carry the halo bytes and the
@@ -75,9 +79,9 @@ add_test(NAME mpi.BenchScalingRanksByThreads
 set_tests_properties(mpi.BenchScalingRanksByThreads PROPERTIES LABELS mpi TIMEOUT 300
                      ENVIRONMENT "OMP_PROC_BIND=false;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 
-add_test(NAME mpi.NestedSlabsThinnerThanTheOverlapRefused
+add_test(NAME mpi.NestedTooManyRanksRefused
          COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 ${_wb_mpi_flags} $<TARGET_FILE:wingbeat> --threads 1
                  run ${CMAKE_CURRENT_SOURCE_DIR}/tiny_nested.toml --out ${CMAKE_CURRENT_BINARY_DIR}/nested_refused)
-set_tests_properties(mpi.NestedSlabsThinnerThanTheOverlapRefused PROPERTIES LABELS mpi TIMEOUT 60
-                     PASS_REGULAR_EXPRESSION "4 ranks: the nested grids cannot be split: .*at least 4 level-0 planes"
+set_tests_properties(mpi.NestedTooManyRanksRefused PROPERTIES LABELS mpi TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "4 ranks: the nested grids cannot be split: .*inside the finest level.*at least 4 planes to each rank, so at most 3 ranks"
                      ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")

@@ -3,11 +3,14 @@
 // other receives), each local range is its owned range widened by the overlap widths of the
 // header (4, 4, 2 for three levels) and clipped to the level; every local spec passes the
 // hierarchy's own checks with its cut faces periodic; the plane costs add up to the hierarchy's
-// cell updates per level-0 step; one rank gets the whole spec; periodic z faces, the Rohde
-// interface, a slab thinner than the level-0 overlap and a rank without a finer level are
-// refused with the reason named. The bit-for-bit check of the split itself runs under mpirun
+// cell updates per level-0 step; the slabs are cost-balanced but at least the level-0 overlap
+// thick, where a plain cost balance would cut thinner ones, with every cut inside the finest
+// level (every rank owns cells of every level); one rank gets the whole spec;
+// periodic z faces, the Rohde interface, a slab thinner than the level-0 overlap and a rank
+// without a finer level are refused with the reason named. The bit-for-bit check of the split itself runs under mpirun
 // (wingbeat_mpi nested, tests/parallel).
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -39,7 +42,7 @@ HierarchySpec threeLevels(int nz = 24) {
 }
 
 std::vector<HierarchySlice> split(const HierarchySpec& s, int ranks) {
-  return sliceHierarchy(s, costBalancedSlabs(nestedPlaneCost(s), ranks));
+  return sliceHierarchy(s, nestedSlabs(s, ranks));
 }
 
 std::string refusal(const HierarchySpec& s, const std::vector<Slab>& slabs) {
@@ -113,6 +116,41 @@ TEST(HierarchySlices, PlaneCostsAddUpToTheCellUpdatesOfALevelZeroStep) {
   expected += 2.0 * (12 + 4) * (12 + 4) * (32 + 4) + 4.0 * (12 + 4) * (12 + 4) * (48 + 4);
   EXPECT_DOUBLE_EQ(std::accumulate(cost.begin(), cost.end(), 0.0), expected);
   EXPECT_GT(cost[12], 20 * cost[0]);  // the finest level's planes dominate
+}
+
+TEST(HierarchySlices, SlabsAreAtLeastTheLevelZeroOverlapThick) {
+  // the finest planes cost 20x and more: a plain cost balance on 6 ranks cuts slabs thinner
+  // than 4 planes in the middle, which the overlaps of 4 planes cannot serve
+  const auto spec = threeLevels(32);
+  const auto plain = costBalancedSlabs(nestedPlaneCost(spec), 6);
+  int thinnest = 32;
+  for (const auto& s : plain) thinnest = std::min(thinnest, s.planes);
+  EXPECT_LT(thinnest, 4);
+  const auto slabs = nestedSlabs(spec, 6);
+  int next = 0;
+  for (const auto& s : slabs) {
+    EXPECT_EQ(s.first, next);
+    EXPECT_GE(s.planes, 4);
+    next += s.planes;
+  }
+  EXPECT_EQ(next, 32);
+  EXPECT_NO_THROW((void)sliceHierarchy(spec, slabs));
+  EXPECT_EQ(nestedSlabs(spec, 1).at(0).planes, 32);
+  // every cut inside the finest level (level-0 planes 6 .. 25), so every rank owns cells of
+  // every level; 6 cuts of 4 planes fit no more there
+  for (std::size_t r = 1; r < slabs.size(); ++r) {
+    EXPECT_GE(slabs[r].first, 7);
+    EXPECT_LE(slabs[r].first, 25);
+  }
+  for (const auto& s : sliceHierarchy(spec, slabs))
+    for (const auto& v : s.levels) EXPECT_GT(v.ownHi, v.ownLo);
+  try {
+    (void)nestedSlabs(spec, 7);
+    ADD_FAILURE() << "7 slabs with cuts 4 planes apart in planes 7 .. 25";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("inside the finest level"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at most 6 ranks"), std::string::npos) << e.what();
+  }
 }
 
 TEST(HierarchySlices, OneRankGetsTheWholeSpec) {

@@ -84,7 +84,7 @@ MpiNestedReport runAs(MPI_Comm comm, const MpiNestedOptions& o) {
   MPI_Allreduce(MPI_IN_PLACE, &r.mismatches, 1, MPI_INT64_T, MPI_SUM, comm);
   MPI_Allreduce(MPI_IN_PLACE, &r.maxAbsDiff, 1, MPI_DOUBLE, MPI_MAX, comm);
   MPI_Comm_size(comm, &r.ranks);
-  r.slabs = costBalancedSlabs(nestedPlaneCost(spec), r.ranks);
+  r.slabs = nestedSlabs(spec, r.ranks);
   return r;
 }
 

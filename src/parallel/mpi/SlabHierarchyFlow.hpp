@@ -56,7 +56,8 @@ class SlabHierarchyFlow {
   SlabHierarchyFlow(MPI_Comm comm, const kernels::refinement::HierarchySpec& spec, const Eigen::Vector3d& origin0_m,
                     double dx0_m, double dt0_s, double rho0_kgm3, std::vector<BodySpec> bodies,
                     const PlateTreatment& plates = {})
-      : comm_(comm), global_(spec), slice_(sliceOf(comm, spec)),
+      : comm_(comm), global_(spec), wholeFinest_(Local::finestFrameOf(spec, origin0_m, dx0_m, dt0_s)),
+        slice_(sliceOf(comm, spec)),
         local_(slice_.spec, localOrigin(origin0_m, dx0_m), dx0_m, dt0_s, rho0_kgm3,
                Local::inside(spec, origin0_m, dx0_m, dt0_s, std::move(bodies)), plates, false),
         exchange_(comm, slice_.lower < 0 ? MPI_PROC_NULL : slice_.lower,
@@ -153,8 +154,7 @@ class SlabHierarchyFlow {
   static HierarchySlice sliceOf(MPI_Comm comm, const kernels::refinement::HierarchySpec& spec) {
     int rank = 0;
     MPI_Comm_rank(comm, &rank);
-    const auto slabs = costBalancedSlabs(nestedPlaneCost(spec), ranksOf(comm));
-    return sliceHierarchy(spec, slabs).at(std::size_t(rank));
+    return sliceHierarchy(spec, nestedSlabs(spec, ranksOf(comm))).at(std::size_t(rank));
   }
   bool decomposed() const { return slice_.lower >= 0 || slice_.upper >= 0; }
   Eigen::Vector3d localOrigin(const Eigen::Vector3d& o, double dx0) {
@@ -180,10 +180,12 @@ class SlabHierarchyFlow {
             pad + child.origin[1] + child.n[1] / 2};
   }
   /// The bodies' bands at the finest time t_n in the finest block, + 2 cells in x and y (the
-  /// refill changes cells of the band only; as SlabBodyFlow::nearBodies).
+  /// refill changes cells of the band only; as SlabBodyFlow::nearBodies). The bands are taken in
+  /// the whole finest level, so every rank gets the same rectangle, also a rank the bodies do
+  /// not reach (x and y indices are the same in the whole and the local block).
   Rect nearBodies() {
     const auto& h = local_.hierarchy();
-    const auto& frame = local_.finestFrame();
+    const auto& frame = wholeFinest_;
     const auto band = local_.bodies().bandsAt(double(h.finestSteps()) * frame.dt_s, frame);
     if (band.empty()) return {};
     const int n[2] = {frame.box.nx, frame.box.ny};
@@ -251,6 +253,7 @@ class SlabHierarchyFlow {
 
   MPI_Comm comm_;
   kernels::refinement::HierarchySpec global_;
+  geometry::LatticeFrame wholeFinest_;  ///< the finest level of the whole hierarchy
   HierarchySlice slice_;
   Eigen::Vector3d origin0_ = Eigen::Vector3d::Zero();
   Local local_;
