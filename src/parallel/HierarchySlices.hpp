@@ -16,8 +16,10 @@
 // so o_0 = 4 and o_l = 4 for 0 < l < L. A fine ghost cell whose coarse parent is on the other
 // rank is exploded from the local copy of that parent (the overlap), so every owned cell gets
 // the arithmetic of one process: the populations equal the single-process ones bit for bit.
-// Refused (std::invalid_argument): periodic z faces, a rank whose local block misses a level,
-// an overlap that reaches past the neighbour's own cells (a slab thinner than the overlap).
+// nestedSlabs cuts the slabs at least o_0 planes thick with every cut inside the finest level,
+// so every rank owns cells of every level. Refused (std::invalid_argument): more ranks than
+// such cuts allow, periodic z faces, the Rohde interface, and (for slabs from elsewhere) a rank
+// whose local block misses a level or an overlap that reaches past the neighbour's own cells.
 // Host only, no MPI. Units: cells of each level. Test: tests/src/test_HierarchySlices.cpp
 #pragma once
 #include <vector>
