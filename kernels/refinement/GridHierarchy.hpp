@@ -58,6 +58,7 @@ class GridHierarchy {
     faceStep_ = FaceStep<T, ExecSpace>(b0, spec.faces, FaceProfiles<T, mem_space>::make(b0, spec.faces));
     sponge_ = makeSpongeProfile<T, mem_space>(b0, spec.faces, spec.sponge);
     schedule_ = SubcycleSchedule(L, spec.interface);
+    stepPlanes_.resize(std::size_t(L));
   }
 
   int levels() const { return int(levels_.size()); }
@@ -92,6 +93,18 @@ class GridHierarchy {
   /// covered cells only; restriction = true): a decomposed hierarchy refreshes level l's overlap
   /// planes there (src/parallel/mpi/SlabHierarchyFlow.hpp).
   std::function<void(int, bool)> afterLevelUpdate;
+  /// Restricts every own step of level l to its block planes z0 <= z < z1 (host row kernels;
+  /// elsewhere the whole block is stepped): a decomposed hierarchy steps only the planes it
+  /// owns, since it copies the others from their owners after every step
+  /// (src/parallel/mpi/SlabHierarchyFlow.hpp). Per cell the arithmetic of the whole step.
+  void setStepPlanes(int l, int z0, int z1) {
+    StepPlanes& s = stepPlanes_.at(std::size_t(l));
+    const Box& b = levels_[l].block;
+    std::vector<int> rows;
+    for (int z = z0; z < z1; ++z)
+      for (int y = 0; y < b.ny; ++y) rows.push_back(y + b.ny * z);
+    s = {true, z0, z1, toDevice<mem_space>("wingbeat::refinement::stepRows", rows)};
+  }
   /// Replaces level 0's absorbing layer (a decomposed level 0 takes the whole block's, cut to its
   /// planes).
   void setSpongeProfile(const SpongeProfile<T, mem_space>& profile) { sponge_ = profile; }
@@ -263,16 +276,23 @@ class GridHierarchy {
     if (l == finest() && beforeStream) beforeStream(v.a);
     withCollision(spec_.collision, [&](auto op) {
       using Op = decltype(op);
+      const StepPlanes& planes = stepPlanes_[std::size_t(l)];
+      const bool faceRanges = l == 0 && planes.set && faceStep_.stepsPlanes();
       {
         kernels::PhaseScope timed(kernels::Phase::Bulk);
-        if (l == 0)
+        if (faceRanges)
+          faceStep_.template bulk<Op>(space_, v.a, v.b, v.params, sponge_, planes.z0, planes.z1);
+        else if (l == 0)
           faceStep_.template bulk<Op>(space_, v.a, v.b, v.params, sponge_);
         else
-          streamCollide<T, Op>(space_, v.a, v.b, v.params);
+          streamCollide<T, Op>(space_, v.a, v.b, v.params, {}, planes.rows);  // no rows: the whole block
       }
       if (l == 0 && !faceStep_.empty()) {
         kernels::PhaseScope timed(kernels::Phase::Faces);
-        faceStep_.template run<Op>(space_, v.a, v.b, v.params, sponge_);
+        if (faceRanges)
+          faceStep_.template run<Op>(space_, v.a, v.b, v.params, sponge_, planes.z0, planes.z1);
+        else
+          faceStep_.template run<Op>(space_, v.a, v.b, v.params, sponge_);
       }
       if (l > 0 && rohde()) {
         // first sub-step: the inner layer keeps the bulk kernel's pull + collide (complete pull)
@@ -294,6 +314,13 @@ class GridHierarchy {
   SpongeProfile<T, mem_space> sponge_;  ///< level 0's absorbing layer, fused into its collision
   FaceStep<T, ExecSpace> faceStep_;     ///< level 0's face cells (kernels/boundary/FaceStep.hpp)
   std::int64_t coarseSteps_ = 0, finestSteps_ = 0;
+  /// setStepPlanes of a level (not set: the whole block)
+  struct StepPlanes {
+    bool set = false;
+    int z0 = 0, z1 = 0;
+    IndexView rows;
+  };
+  std::vector<StepPlanes> stepPlanes_;
   SubcycleSchedule schedule_;  ///< one level-0 step, linearised
   int cursor_ = 0;             ///< next action of schedule_
 };

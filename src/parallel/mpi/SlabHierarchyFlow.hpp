@@ -2,7 +2,8 @@
 // decomposed into z slabs over the ranks of an MPI communicator. Each rank advances its local
 // hierarchy, its own cells plus overlap planes on every level (src/parallel/HierarchySlices.hpp
 // says how wide and why), with the single-process kernels, and copies every level's overlap from
-// the neighbours that own it, all 27 populations:
+// the neighbours that own it, all 27 populations (so a level's own step updates only the owned
+// planes: whatever it computed in the overlap would be overwritten; GridHierarchy::setStepPlanes):
 //   - whole planes after every own step of the level, and the covered rectangle (the cells a
 //     restriction writes) after every restriction into it (GridHierarchy::afterLevelUpdate), so
 //     the explosion reads the neighbour's coarse parents and the restriction its fine children
@@ -71,7 +72,11 @@ class SlabHierarchyFlow {
     const auto own = ownedBlockPlanes(L);
     bodiesOfBlock.setOwnedPlanes(own.first, own.second);
     if (!decomposed()) return;
-    for (int l = 0; l <= L; ++l) allocate(l);
+    for (int l = 0; l <= L; ++l) {
+      allocate(l);
+      const auto planes = ownedBlockPlanes(l);  // the overlap is copied after every step
+      h.setStepPlanes(l, planes.first, planes.second);
+    }
     h.afterLevelUpdate = [this](int l, bool restriction) { refresh(l, restriction ? covered(l) : whole(l)); };
     bodiesOfBlock.setAfterRefill([this, L](auto&) { refresh(L, nearBodies()); });
     bodiesOfBlock.setLoadReduction([c = comm_](double* v, int n) {
