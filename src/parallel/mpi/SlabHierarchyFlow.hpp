@@ -16,11 +16,12 @@
 // the whole body's loads and integrates the same pitch ODE from them (src/run/FlappingRun.cpp
 // checks theta across ranks at the end). Without bodies the owned populations are the
 // single-process ones bit for bit (wingbeat_mpi nested, src/parallel/mpi/MpiNestedCheck.hpp);
-// with bodies the load sums are added in another order, so loads and theta agree to round-off. The absorbing layer is the
-// whole block's cut to the local planes (src/parallel/SpongeSlab.hpp). A flow snapshot is written
-// in pieces, one per rank and level, each computed from the rank's own planes and its overlap
-// (stride 1: an output cell is one node, so no cut splits one). One rank: the local
-// hierarchy is the whole one and nothing is exchanged (the same bits as NestedBodyFlow).
+// with bodies the load sums are added in another order, so loads and theta agree to round-off.
+// The absorbing layer is the whole block's cut to the local planes (src/parallel/SpongeSlab.hpp).
+// A flow snapshot is written in pieces, one per rank and level, each computed from the rank's
+// own planes and its overlap (stride 1: an output cell is one node, so no cut splits one). One
+// rank: the local hierarchy is the whole one and nothing is exchanged (the same bits as
+// NestedBodyFlow).
 // Halo values per refresh of level l: 27 x (its rectangle) x (overlap planes on both sides).
 // Units: SI at the interface, lattice inside. Test: tests/parallel (ctest label mpi).
 #pragma once
