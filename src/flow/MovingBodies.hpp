@@ -132,6 +132,18 @@ class MovingBodies {
   /// (a decomposed block brings its ghost planes up to date there).
   void setAfterRefill(std::function<void(field_type&)> hook) { afterRefill_ = std::move(hook); }
   static constexpr int kLoadValuesPerBody = 16;
+  /// bandsAt widened by `margin` cells in x and y and clipped to the frame's block (z as it is,
+  /// so an empty band stays empty): the cells a decomposed block copies near the bodies, since
+  /// the refill and the bounce-back read one cell beyond the band (src/parallel/mpi/).
+  geometry::Band nearBandsAt(double t_s, const geometry::LatticeFrame& frame, int margin) const {
+    geometry::Band b = bandsAt(t_s, frame);
+    const int n[2] = {frame.box.nx, frame.box.ny};
+    for (int d = 0; d < 2; ++d) {
+      b.lo[d] = std::max(0, b.lo[d] - margin);
+      b.hi[d] = std::min(n[d], std::max(b.lo[d], b.hi[d] + margin));
+    }
+    return b;
+  }
   /// The cells near the bodies at t_s in `frame` (another block, e.g. the whole of a
   /// decomposed one): the smallest box holding every body's band (Shape::band), empty if none.
   geometry::Band bandsAt(double t_s, const geometry::LatticeFrame& frame) const {

@@ -110,6 +110,7 @@ class SlabBodyFlow {
     recv_ = Buffer("wingbeat::slabRecv", n);
     sendHost_ = Kokkos::create_mirror_view(send_);
     recvHost_ = Kokkos::create_mirror_view(recv_);
+    parts_ = boundaryPlanesFirst(boundaryParts_);
   }
 
   const SlabPlacement& placement() const { return place_; }
@@ -154,10 +155,8 @@ class SlabBodyFlow {
   /// The step t_n -> t_n+1; the crossing part of the next exchange is posted on the way (header).
   void advance() {
     if (place_.ranks == 1 || !local_.lattice().stepsPlanes()) return local_.advance();
-    std::size_t boundary = 0;
-    const auto parts = boundaryPlanesFirst(boundary);
-    local_.advancePlanes(parts, [this, boundary](std::size_t k, auto& next) {
-      if (k + 1 == boundary) postCrossing(next);
+    local_.advancePlanes(parts_, [this](std::size_t k, auto& next) {
+      if (k + 1 == boundaryParts_) postCrossing(next);
     });
   }
   /// The ghost planes again (collective): before a scan of the whole local block.
@@ -214,15 +213,7 @@ class SlabBodyFlow {
 
   /// The bodies' bands at t_n in the whole block, widened by 2 cells in x and y (the refill and
   /// the bounce-back read one cell beyond the band); the same on every rank.
-  geometry::Band nearBodies() {
-    geometry::Band b = local_.bodies().bandsAt(local_.time_s(), global_);
-    const int n[2] = {global_.box.nx, global_.box.ny};
-    for (int d = 0; d < 2; ++d) {
-      b.lo[d] = std::max(0, b.lo[d] - 2);
-      b.hi[d] = std::min(n[d], std::max(b.lo[d], b.hi[d] + 2));
-    }
-    return b;
-  }
+  geometry::Band nearBodies() { return local_.bodies().nearBandsAt(local_.time_s(), global_, 2); }
   /// The segments of one face buffer (at most two; no allocation in the step loop).
   struct FaceSegments {
     kernels::PlaneSegment seg[2];
@@ -337,6 +328,8 @@ class SlabBodyFlow {
   Buffer send_, recv_;
   typename Buffer::HostMirror sendHost_, recvHost_;
   geometry::Band near_;           ///< nearBodies() of the current step
+  std::vector<std::pair<int, int>> parts_;  ///< boundaryPlanesFirst(), fixed by the placement
+  std::size_t boundaryParts_ = 0;           ///< its parts next to a neighbour
   bool pending_ = false;          ///< a crossing exchange is posted (advance() to prepare())
   std::int64_t crossingValues_ = 0;  ///< values of the posted crossing exchange
   std::int64_t haloValues_ = 0;   ///< values sent in the current step

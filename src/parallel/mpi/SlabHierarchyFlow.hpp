@@ -59,8 +59,8 @@ class SlabHierarchyFlow {
                     double dx0_m, double dt0_s, double rho0_kgm3, std::vector<BodySpec> bodies,
                     const PlateTreatment& plates = {})
       : comm_(comm), global_(spec), wholeFinest_(Local::finestFrameOf(spec, origin0_m, dx0_m, dt0_s)),
-        slice_(sliceOf(comm, spec)),
-        local_(slice_.spec, localOrigin(origin0_m, dx0_m), dx0_m, dt0_s, rho0_kgm3,
+        slice_(sliceOf(comm, spec)), origin0_(localOrigin(origin0_m, dx0_m, slice_)),
+        local_(slice_.spec, origin0_, dx0_m, dt0_s, rho0_kgm3,
                Local::inside(spec, origin0_m, dx0_m, dt0_s, std::move(bodies)), plates, false),
         exchange_(comm, slice_.lower < 0 ? MPI_PROC_NULL : slice_.lower,
                   slice_.upper < 0 ? MPI_PROC_NULL : slice_.upper) {
@@ -163,10 +163,12 @@ class SlabHierarchyFlow {
     return sliceHierarchy(spec, nestedSlabs(spec, ranksOf(comm))).at(std::size_t(rank));
   }
   bool decomposed() const { return slice_.lower >= 0 || slice_.upper >= 0; }
-  Eigen::Vector3d localOrigin(const Eigen::Vector3d& o, double dx0) {
-    origin0_ = o;
-    origin0_[2] += dx0 * slice_.levels[0].lo;
-    return origin0_;
+  /// Level-0 position of the local level-0 cell (0, 0, 0): the whole one's, moved to the first
+  /// local plane.
+  static Eigen::Vector3d localOrigin(const Eigen::Vector3d& o, double dx0, const HierarchySlice& s) {
+    Eigen::Vector3d p = o;
+    p[2] += dx0 * s.levels[0].lo;
+    return p;
   }
 
   /// A rectangle x0 <= x < x1, y0 <= y < y1 of a level's block planes (the same on every rank).
@@ -190,17 +192,10 @@ class SlabHierarchyFlow {
   /// the whole finest level, so every rank gets the same rectangle, also a rank the bodies do
   /// not reach (x and y indices are the same in the whole and the local block).
   Rect nearBodies() {
-    const auto& h = local_.hierarchy();
-    const auto& frame = wholeFinest_;
-    const auto band = local_.bodies().bandsAt(double(h.finestSteps()) * frame.dt_s, frame);
-    if (band.empty()) return {};
-    const int n[2] = {frame.box.nx, frame.box.ny};
-    int lo[2], hi[2];
-    for (int d = 0; d < 2; ++d) {
-      lo[d] = std::max(0, band.lo[d] - 2);
-      hi[d] = std::min(n[d], std::max(lo[d], band.hi[d] + 2));
-    }
-    return {lo[0], hi[0], lo[1], hi[1]};
+    const double t = double(local_.hierarchy().finestSteps()) * wholeFinest_.dt_s;
+    const auto b = local_.bodies().nearBandsAt(t, wholeFinest_, 2);
+    if (b.empty()) return {};
+    return {b.lo[0], b.hi[0], b.lo[1], b.hi[1]};
   }
 
   void allocate(int l) {
@@ -261,7 +256,7 @@ class SlabHierarchyFlow {
   kernels::refinement::HierarchySpec global_;
   geometry::LatticeFrame wholeFinest_;  ///< the finest level of the whole hierarchy
   HierarchySlice slice_;
-  Eigen::Vector3d origin0_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d origin0_;  ///< localOrigin of this rank
   Local local_;
   HaloExchange exchange_;
   std::vector<Level> halo_;
