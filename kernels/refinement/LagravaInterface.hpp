@@ -93,10 +93,11 @@ KOKKOS_INLINE_FUNCTION void scaleHermiteNonEquilibrium(T f[27], T scale) {
   }
 }
 
-/// Cells per work item of ExplodeRescaled and RestrictLanes: on CPUs up to 8 consecutive ones
-/// (one 256-bit register of floats per direction and stencil point); on GPUs one per thread.
+/// Cells per work item of ExplodeRescaled and RestrictLanes: on CPUs up to 16 consecutive ones
+/// with AVX-512 (one 512-bit register of floats per direction and stencil point), else 8 (one
+/// 256-bit register); on GPUs one per thread.
 template <class MemSpace>
-inline constexpr int interfaceLanes = std::is_same_v<MemSpace, Kokkos::HostSpace> ? 8 : 1;
+inline constexpr int interfaceLanes = std::is_same_v<MemSpace, Kokkos::HostSpace> ? (kSimdBytes >= 64 ? 16 : 8) : 1;
 
 /// Step 1, first pass (and Rohde's output): covered coarse cell = mean of its 8 children,
 /// Hermite non-equilibrium scaled by `scale` (1 / s_cf: coarse-consistent; 1: plain mean).
@@ -137,7 +138,7 @@ struct CoveredRowChunk {
 
 /// Step 1, first pass of the rescaled scheme: Restrict on up to W consecutive covered cells of
 /// one x-row per work item (operator()(chunk, y, z)), lane l = cell lo[0] + W chunk + l, W =
-/// interfaceLanes (8 on CPUs, 1 on GPUs). Per direction the 8 children of all lanes are 4 fine
+/// interfaceLanes (16 or 8 on CPUs, 1 on GPUs). Per direction the 8 children of all lanes are 4 fine
 /// row pieces of 2 W cells, summed in pairs (pairSums: vector loads and a de-interleave); the
 /// Hermite rescaling then runs over the W lanes (scaleHermiteNonEquilibriumLanes). Lanes past
 /// the row's end read the fine cells that follow (inside the fine block) and are not written.

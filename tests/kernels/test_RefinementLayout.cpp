@@ -1,6 +1,7 @@
 // Tests: src/flow/layout/NestedLayout.hpp — automatic boxes nest with the required gap, are
-// aligned to their parent's cells, contain the body plus margin and the far field, and build a
-// GridHierarchy; explicit boxes override and bad ones are refused.
+// aligned to their parent's cells, contain the body plus margin and the far field, have block
+// rows of whole aligned rows (kernels::kAlignedRowCells), and build a GridHierarchy; explicit
+// boxes override and bad ones are refused.
 #include <gtest/gtest.h>
 #include <Kokkos_Core.hpp>
 #include <cmath>
@@ -34,6 +35,9 @@ TEST(RefinementLayout, AutomaticBoxesNestAndAlign) {
     EXPECT_GE(l.boxes[0].max_m[a], r.body.max_m[a] + bodyLength - 1e-12);
     for (int lv = 0; lv < 3; ++lv) {
       const double s = lv == 0 ? l.dx_m[0] : l.dx_m[lv - 1];
+      if (a == 0) {
+        EXPECT_EQ((l.levels[lv].n[0] + (lv > 0 ? 4 : 0)) % wingbeat::kernels::kAlignedRowCells, 0) << lv;
+      }
       EXPECT_TRUE(isMultiple(l.boxes[lv].min_m[a], s)) << lv << " " << a;
       EXPECT_TRUE(isMultiple(l.boxes[lv].max_m[a], s)) << lv << " " << a;
       EXPECT_NEAR(l.levels[lv].n[a] * l.dx_m[lv], l.boxes[lv].max_m[a] - l.boxes[lv].min_m[a], 1e-12);
@@ -48,6 +52,33 @@ TEST(RefinementLayout, AutomaticBoxesNestAndAlign) {
   wingbeat::kernels::refinement::HierarchySpec spec;
   spec.levels = l.levels;
   EXPECT_NO_THROW((wingbeat::kernels::refinement::GridHierarchy<float, Kokkos::DefaultExecutionSpace>(spec)));
+}
+
+TEST(RefinementLayout, RowGrowthOnlyWidensAlongX) {
+  LayoutRequest r;
+  r.body.min_m = {0.0103, -0.0021, -0.0004};
+  r.body.max_m = {0.0207, 0.0049, 0.0004};
+  r.finestDx_m = 2e-4;
+  r.levels = 3;
+  r.marginCells = 3;
+  r.farField_bodyLengths = 1.0;
+  r.rowMultiple = 1;
+  const Layout plain = placeNestedBoxes(r);
+  r.rowMultiple = 8;
+  const Layout grown = placeNestedBoxes(r);
+  for (int lv = 0; lv < 3; ++lv) {
+    // x grows by less than one row multiple (the parent's growth includes its child's), y and z do not
+    const double below = plain.boxes[lv].min_m[0] - grown.boxes[lv].min_m[0];
+    const double above = grown.boxes[lv].max_m[0] - plain.boxes[lv].max_m[0];
+    EXPECT_GE(below, -1e-12) << lv;
+    EXPECT_GE(above, -1e-12) << lv;
+    for (int a = 1; a < 3; ++a) EXPECT_EQ(grown.levels[lv].n[a], plain.levels[lv].n[a]) << lv;
+  }
+  const int finestGrowth = grown.levels[2].n[0] - plain.levels[2].n[0];
+  EXPECT_GE(finestGrowth, 0);
+  EXPECT_LT(finestGrowth, 8);
+  r.rowMultiple = 3;
+  EXPECT_THROW(placeNestedBoxes(r), std::invalid_argument);
 }
 
 TEST(RefinementLayout, ExplicitBoxesOverride) {

@@ -2,7 +2,8 @@
 // is the nested alternative): spacing dx = c̄ / cellsPerChord, time step from the
 // peak tip speed Phi0 2 pi f R at the chosen lattice speed, box reaching `marginChords` mean
 // chords beyond the swept disc radially and above O, and the chord plus the margin below O
-// (Z points down); dt divides the period. Far field: every face holds the equilibrium at rest
+// (Z points down), its rows along x rounded up to kernels::kAlignedRowCells (aligned SIMD
+// rows; the wing stays centred); dt divides the period. Far field: every face holds the equilibrium at rest
 // (rho = 1, u = 0; FaceKind::VelocityInlet with zero velocity) behind an absorbing layer
 // (kernels/boundary/Sponge.hpp) `spongeChords` mean chords thick. A zero-gradient outflow
 // face is not used: the hovering wing draws air in through every face, and zero-gradient
@@ -64,9 +65,10 @@ inline FlappingGrid makeFlappingGrid(const geometry::Planform& planform, double 
   const int nz = int(std::ceil((2 * m + p.maxChord_m) / dx));
   g.frame.dx_m = dx;
   g.frame.dt_s = g.units.dt_s;
-  g.frame.box = kernels::Box{nxy, nxy, nz};
+  const int row = kernels::kAlignedRowCells, nx = (nxy + row - 1) / row * row;
+  g.frame.box = kernels::Box{nx, nxy, nz};
   // O off the lattice nodes so no node sits on the hinge line
-  g.rotationPoint_m = Eigen::Vector3d((nxy / 2 + 0.37) * dx, (nxy / 2 + 0.21) * dx, m + 0.29 * dx);
+  g.rotationPoint_m = Eigen::Vector3d((nx / 2 + 0.37) * dx, (nxy / 2 + 0.21) * dx, m + 0.29 * dx);
   for (int f = 0; f < 6; ++f) g.faces.kind[f] = kernels::FaceKind::VelocityInlet;  // at rest
   g.sponge.cells = int(std::lround(o.spongeChords * o.cellsPerChord));
   g.sponge.strength = o.spongeStrength;

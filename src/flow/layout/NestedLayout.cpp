@@ -24,6 +24,8 @@ void checkRequest(const LayoutRequest& r) {
     throw std::invalid_argument("placeNestedBoxes: levels must be 1..6");
   if (!(r.finestDx_m > 0)) throw std::invalid_argument("placeNestedBoxes: finestDx_m must be > 0");
   if (r.marginCells < 1) throw std::invalid_argument("placeNestedBoxes: marginCells must be >= 1");
+  if (r.rowMultiple < 1 || (r.rowMultiple > 1 && r.rowMultiple % 2 != 0))
+    throw std::invalid_argument("placeNestedBoxes: rowMultiple must be 1 or even");
   if (!r.explicitBoxes.empty() && int(r.explicitBoxes.size()) != L)
     throw std::invalid_argument("placeNestedBoxes: give one explicit box per level or none");
 }
@@ -62,6 +64,20 @@ std::array<std::int64_t, 2> levelExtent(const LayoutRequest& r, int l, int a, co
     a1 += r.spongeCells * cellsOf(L, 0);
   }
   return {a0, a1};
+}
+
+/// Grows level l's aligned extent [lo, hi) along x (finest cells) on both sides, by whole
+/// parent cells, until its block row (n active cells + 2 ghosts for l > 0) is a multiple of
+/// r.rowMultiple level-l cells. Parent cells are 2 level cells for l > 0, so the growth, even
+/// for an even multiple, splits into two even parts.
+void growRow(const LayoutRequest& r, int l, std::int64_t& lo, std::int64_t& hi) {
+  const int L = r.levels, m = r.rowMultiple;
+  if (m <= 1 || !r.explicitBoxes.empty()) return;
+  const std::int64_t s = cellsOf(L, l), pad = l == 0 ? 0 : kernels::refinement::Nest::ghost;
+  const std::int64_t row = (hi - lo) / s + 2 * pad, grow = (m - row % m) % m;
+  const std::int64_t below = l == 0 ? grow / 2 : floorTo(grow / 2, 2);
+  lo -= below * s;
+  hi += (grow - below) * s;
 }
 
 /// The level boxes, SI boxes and spacings of the aligned corners; refuses a level closer than
@@ -106,6 +122,7 @@ Layout placeNestedBoxes(const LayoutRequest& r) {
       const auto [a0, a1] = levelExtent(r, l, a, lo, hi, bodyLength);
       lo[l][a] = floorTo(a0, align(l));
       hi[l][a] = ceilTo(a1, align(l));
+      if (a == 0) growRow(r, l, lo[l][a], hi[l][a]);
       if (hi[l][a] - lo[l][a] < 2 * cellsOf(L, l))
         throw std::invalid_argument("placeNestedBoxes: level " + std::to_string(l) + " box is empty");
     }

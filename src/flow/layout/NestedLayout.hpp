@@ -7,8 +7,11 @@
 // of s_l = 2^(L-1-l) finest cells, and its box is aligned to its parent's cells (multiples of
 // s_(l-1)). Level L-1 = body box + margin; level l = level l+1 + (1 ring + margin) level-l
 // cells (the gap rule of GridHierarchy needs margin >= 1); level 0 also covers the far field.
+// Automatic boxes are then grown along x (by whole parent cells, split over both sides) until
+// each level's block row (active cells plus the ghost ring, GridHierarchy) is a multiple of
+// `rowMultiple` cells (kernels::kAlignedRowCells: aligned SIMD rows of the bulk kernel).
 // Explicit boxes (one per level, metres) override the automatic ones: they are rounded
-// outwards to their parent's cells and checked for nesting.
+// outwards to their parent's cells and checked for nesting (not grown).
 // Output: the kernels' HierarchySpec levels (lattice units) plus each box in metres.
 // Test: tests/kernels/test_RefinementLayout.cpp
 #pragma once
@@ -29,6 +32,7 @@ struct LayoutRequest {
   int marginCells = 4;             ///< margin per level, in that level's cells (>= 1)
   double farField_bodyLengths = 5; ///< body box to outer boundary, in body lengths
   int spongeCells = 0;             ///< extra level-0 cells outside the far field (sponge)
+  int rowMultiple = kernels::kAlignedRowCells;  ///< block rows along x a multiple of this (automatic boxes; 1: off)
   std::vector<BoxSI> explicitBoxes;  ///< empty, or one per level (coarsest first) [m]
 };
 
