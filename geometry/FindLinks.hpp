@@ -134,10 +134,9 @@ struct FindLinksKernel {
     return !(shape.closed() && shape.inside(xm)) && !cut(xm, x0) ? kernels::kLinkSecondNode : 0;
   }
 
-  /// Appends link (cell, n, q) with the wall velocity at its wall point.
-  KOKKOS_INLINE_FUNCTION void append(int cell, int i, int j, int k, int n, const int c[3], double q, int flags) const {
-    const int slot = out.append();
-    if (slot < 0) return;
+  /// Writes link (cell, n, q) with the wall velocity at its wall point into `slot`.
+  KOKKOS_INLINE_FUNCTION void write(int slot, int cell, int i, int j, int k, int n, double q, int flags) const {
+    const int c[3] = {kernels::D3Q27::cx(n), kernels::D3Q27::cy(n), kernels::D3Q27::cz(n)};
     const double pc[3] = {i + q * c[0], j + q * c[1], k + q * c[2]};
     double u[3];
     xf.wallVelocity(pc, u);
@@ -151,6 +150,8 @@ struct FindLinksKernel {
     out.body(slot) = bodyId;
   }
 
+  /// The links of node (i, j, k), collected first and appended with one reservation (in
+  /// direction order).
   KOKKOS_INLINE_FUNCTION void operator()(int i, int j, int k) const {
     if (visited.data() != nullptr) Kokkos::atomic_increment(&visited());
     const int cell = box.index(i, j, k);
@@ -160,6 +161,8 @@ struct FindLinksKernel {
     if (shape.farFrom(x0, reach_m)) return;
     const bool plate = !shape.closed();
     if (!plate && shape.inside(x0)) return;
+    int dirs[26], flagsOf[26], m = 0;
+    double qs[26];
     for (int n = 0; n < 27; ++n) {
       if (n == kernels::D3Q27::rest) continue;
       const int c[3] = {kernels::D3Q27::cx(n), kernels::D3Q27::cy(n), kernels::D3Q27::cz(n)};
@@ -174,9 +177,13 @@ struct FindLinksKernel {
         const double d[3] = {x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]};
         q = shape.solidEntry(x0, d);
       }
-      q = q < kMinLinkQ ? kMinLinkQ : (q > 1.0 ? 1.0 : q);
-      append(cell, i, j, k, n, c, q, flags | secondNodeFlag(i, j, k, c, x0));
+      dirs[m] = n;
+      qs[m] = q < kMinLinkQ ? kMinLinkQ : (q > 1.0 ? 1.0 : q);
+      flagsOf[m++] = flags | secondNodeFlag(i, j, k, c, x0);
     }
+    if (m == 0) return;
+    const int first = out.reserve(m);
+    for (int e = 0; e < m && first + e < out.capacity(); ++e) write(first + e, cell, i, j, k, dirs[e], qs[e], flagsOf[e]);
   }
 };
 

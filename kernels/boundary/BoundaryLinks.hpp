@@ -42,7 +42,7 @@ struct BoundaryLinks {
       : cell(label + ".cell", capacity), dir(label + ".dir", capacity), q(label + ".q", capacity),
         uw(label + ".uw", capacity, 3), flags(label + ".flags", capacity), body(label + ".body", capacity),
         count(label + ".count"), overflow(label + ".overflow") {}
-  int capacity() const { return int(cell.extent(0)); }
+  KOKKOS_INLINE_FUNCTION int capacity() const { return int(cell.extent(0)); }
   static constexpr std::size_t bytesPerLink() { return 4 + 4 + 8 + 24 + 4 + 4; }
 
   /// Device-side append; returns the slot or -1 (and flags overflow) when full.
@@ -53,6 +53,16 @@ struct BoundaryLinks {
       return -1;
     }
     return slot;
+  }
+  /// Device-side reservation of n consecutive slots with one atomic: returns the first; slots
+  /// at or past capacity() are not to be written (overflow is flagged, and count still grows
+  /// by n, so the caller can regrow the list to the count). One atomic per node instead of
+  /// one per link: on CPUs the shared counter's cache line otherwise moves between cores
+  /// for every link.
+  KOKKOS_INLINE_FUNCTION int reserve(int n) const {
+    const int first = Kokkos::atomic_fetch_add(&count(), n);
+    if (first + n > int(cell.extent(0))) overflow() = 1;
+    return first;
   }
 };
 
