@@ -166,8 +166,13 @@ struct RestrictLanes {
     }
     if (scale != T(1)) scaleHermiteNonEquilibriumLanes<T, W>(f, scale);
     const int c0 = coarseBox.index(x0, y, z);
-    for (int n = 0; n < 27; ++n)
+    for (int n = 0; n < 27; ++n) {
+      if (count == W) {
+        lanesStore<T, W>(&coarse(c0, n), lanesLoad<T, W>(f[n]));  // one vector move
+        continue;
+      }
       for (int l = 0; l < count; ++l) coarse(c0 + l, n) = f[n][l];
+    }
   }
 };
 
@@ -253,6 +258,10 @@ struct RestrictPointLanes {
       lap += lanesLoad<T, W>((zp ? pm : pc) + sz);
       const V out = m - lap * w;
       T* dst = &coarse(c0, n);
+      if (count == W) {
+        lanesStore<T, W>(dst, out);
+        continue;
+      }
       for (int l = 0; l < count; ++l) dst[l] = getLane(out, l);
     }
   }
