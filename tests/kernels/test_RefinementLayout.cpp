@@ -12,9 +12,8 @@ using namespace wingbeat::flow;
 
 namespace {
 bool isMultiple(double v, double s) { return std::abs(v / s - std::round(v / s)) < 1e-6; }
-}  // namespace
-
-TEST(RefinementLayout, AutomaticBoxesNestAndAlign) {
+/// A plate-like body box (10.4 x 7 x 0.8 mm) on 3 levels, finest 0.2 mm, far field 1 body length.
+LayoutRequest threeLevelRequest() {
   LayoutRequest r;
   r.body.min_m = {0.0103, -0.0021, -0.0004};
   r.body.max_m = {0.0207, 0.0049, 0.0004};
@@ -22,6 +21,12 @@ TEST(RefinementLayout, AutomaticBoxesNestAndAlign) {
   r.levels = 3;
   r.marginCells = 3;
   r.farField_bodyLengths = 1.0;
+  return r;
+}
+}  // namespace
+
+TEST(RefinementLayout, AutomaticBoxesNestAndAlign) {
+  LayoutRequest r = threeLevelRequest();
   const Layout l = placeNestedBoxes(r);
   ASSERT_EQ(l.levels.size(), 3u);
   EXPECT_NEAR(l.dx_m[0], 8e-4, 1e-15);
@@ -55,13 +60,7 @@ TEST(RefinementLayout, AutomaticBoxesNestAndAlign) {
 }
 
 TEST(RefinementLayout, RowGrowthOnlyWidensAlongX) {
-  LayoutRequest r;
-  r.body.min_m = {0.0103, -0.0021, -0.0004};
-  r.body.max_m = {0.0207, 0.0049, 0.0004};
-  r.finestDx_m = 2e-4;
-  r.levels = 3;
-  r.marginCells = 3;
-  r.farField_bodyLengths = 1.0;
+  LayoutRequest r = threeLevelRequest();
   r.rowMultiple = 1;
   const Layout plain = placeNestedBoxes(r);
   r.rowMultiple = 8;
