@@ -5,7 +5,8 @@
 // Why this layout: f[27][W] keeps the W sets of one direction contiguous and every loop's
 // innermost index runs over the lanes with a constant trip count, so on CPUs the moments and
 // the update are W-wide vector operations (W = 16 floats: one 512-bit register with AVX-512, 8
-// otherwise); on GPUs a thread runs the lanes in sequence. Mass and momentum of each set unchanged. Units: lattice.
+// otherwise); on GPUs a thread runs the lanes in sequence. Mass and momentum of each set
+// unchanged. Units: lattice.
 // Test: tests/kernels/test_InterfaceLanes.cpp
 #pragma once
 #include <Kokkos_Core.hpp>

@@ -3,9 +3,9 @@
 // peak tip speed Phi0 2 pi f R at the chosen lattice speed, box reaching `marginChords` mean
 // chords beyond the swept disc radially and above O, and the chord plus the margin below O
 // (Z points down), its rows along x rounded up to kernels::kAlignedRowCells (aligned SIMD
-// rows; the wing stays centred); dt divides the period. Far field: every face holds the equilibrium at rest
-// (rho = 1, u = 0; FaceKind::VelocityInlet with zero velocity) behind an absorbing layer
-// (kernels/boundary/Sponge.hpp) `spongeChords` mean chords thick. A zero-gradient outflow
+// rows; the wing stays centred); dt divides the period. Far field: every face holds the
+// equilibrium at rest (rho = 1, u = 0; FaceKind::VelocityInlet with zero velocity) behind an
+// absorbing layer (kernels/boundary/Sponge.hpp) `spongeChords` mean chords thick. A zero-gradient outflow
 // face is not used: the hovering wing draws air in through every face, and zero-gradient
 // extrapolation of inflowing populations is unstable (it diverged within 0.22 T at c̄ = 5 cells).
 // Units: SI in, lattice scales out.

@@ -67,9 +67,9 @@ std::array<std::int64_t, 2> levelExtent(const LayoutRequest& r, int l, int a, co
 }
 
 /// Grows level l's aligned extent [lo, hi) along x (finest cells) on both sides, by whole
-/// parent cells, until its block row (n active cells + 2 ghosts for l > 0) is a multiple of
-/// r.rowMultiple level-l cells. Parent cells are 2 level cells for l > 0, so the growth, even
-/// for an even multiple, splits into two even parts.
+/// parent cells, until its block row (n active cells, plus Nest::ghost on each side for l > 0)
+/// is a multiple of r.rowMultiple level-l cells. For l > 0 a parent cell is 2 level cells and
+/// the row is even, so with an even multiple the growth is even and splits into two even parts.
 void growRow(const LayoutRequest& r, int l, std::int64_t& lo, std::int64_t& hi) {
   const int L = r.levels, m = r.rowMultiple;
   if (m <= 1 || !r.explicitBoxes.empty()) return;
