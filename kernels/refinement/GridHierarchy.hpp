@@ -7,17 +7,19 @@
 // a coupled driver can advance one finest step at a time (stepFinest). Level 0 carries the
 // face boundaries and an optional sponge through the stage the uniform grid uses too
 // (kernels/boundary/FaceStep.hpp). Each level (HierarchyLevel.hpp) owns its two PdfFields (A-B
-// pull) and runs the project's bulk streamCollide over its whole block; the interface kernels
-// then overwrite the ghost ring and (Rohde) the coarse ring. Hooks: after every finest-level
+// pull) and runs the project's bulk streamCollide over its block (on the host, rescaled
+// scheme: without the rows of its ghost ring, stepRows); the interface kernels then overwrite
+// the ghost ring and (Rohde) the coarse ring. Hooks: after every finest-level
 // step and after every coarse (level-0) step, host std::function; stepFinest's callback before
 // a finest step (bodies). Memory per level: 2 x 27 sizeof(T) per block cell + 4 B per listed
 // ghost/ring/wall cell (+ sizeof(T) per level-0 coordinate for the sponge profile). Work per
-// coarse step: 2^l block-cell updates of level l, plus (Rohde) the re-collided ring cells and
-// the wall cells. Units: lattice (each level in its own units; positions for initialisation in
+// coarse step: 2^l cell updates of level l's block (rescaled, l > 0: less its ghost-ring rows),
+// plus (Rohde) the re-collided ring cells and the wall cells. Units: lattice (each level in its own units; positions for initialisation in
 // level-0 cell units, level-0 cell i centred at i).
 // Test: tests/kernels/test_RefinementKernels.cpp, tests/validation/test_RefinementTaylorGreen.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -59,6 +61,7 @@ class GridHierarchy {
     sponge_ = makeSpongeProfile<T, mem_space>(b0, spec.faces, spec.sponge);
     schedule_ = SubcycleSchedule(L, spec.interface);
     stepPlanes_.resize(std::size_t(L));
+    for (int l = 1; l < L; ++l) stepPlanes_[std::size_t(l)].rows = stepRows(l, 0, levels_[l].block.nz);
   }
 
   int levels() const { return int(levels_.size()); }
@@ -97,13 +100,9 @@ class GridHierarchy {
   /// elsewhere the whole block is stepped): a decomposed hierarchy steps only the planes it
   /// owns, since it copies the others from their owners after every step
   /// (src/parallel/mpi/SlabHierarchyFlow.hpp). Per cell the arithmetic of the whole step.
+  /// Rows of the ghost ring stay out either way (stepRows).
   void setStepPlanes(int l, int z0, int z1) {
-    StepPlanes& s = stepPlanes_.at(std::size_t(l));
-    const Box& b = levels_[l].block;
-    std::vector<int> rows;
-    for (int z = z0; z < z1; ++z)
-      for (int y = 0; y < b.ny; ++y) rows.push_back(y + b.ny * z);
-    s = {true, z0, z1, toDevice<mem_space>("wingbeat::refinement::stepRows", rows)};
+    stepPlanes_.at(std::size_t(l)) = {true, z0, z1, stepRows(l, z0, z1)};
   }
   /// Replaces level 0's absorbing layer (a decomposed level 0 takes the whole block's, cut to its
   /// planes).
@@ -223,7 +222,9 @@ class GridHierarchy {
       s.ownCells -= std::int64_t(nest.nc[0]) * nest.nc[1] * nest.nc[2];
       if (spec.interface == InterfaceScheme::Rohde) extra += std::int64_t(ringCells(block, nest).size());
     }
-    s.updatesPerCoarseStep = (std::int64_t(1) << l) * (s.blockCells + extra);
+    const int skip = steppedRowsSkipGhosts(spec, l) ? 2 * pad : 0;  // rows of the ghost ring (stepRows)
+    const std::int64_t stepped = std::int64_t(block.nx) * (block.ny - skip) * (block.nz - skip);
+    s.updatesPerCoarseStep = (std::int64_t(1) << l) * (stepped + extra);
     return s;
   }
 
@@ -248,6 +249,23 @@ class GridHierarchy {
   using Level = HierarchyLevel<T, mem_space>;
 
   bool rohde() const { return spec_.interface == InterfaceScheme::Rohde; }
+  /// The rescaled scheme rebuilds every ghost cell of a finer level (explosion) before each of
+  /// its steps and reads none of their stepped values, so the host row kernels leave out the
+  /// rows (y, z) in the ghost ring: 17-19 % of a shallow level's rows. Rohde's scheme keeps
+  /// them (its inner ghost layer uses the bulk kernel's pull; GhostStream).
+  static bool steppedRowsSkipGhosts(const HierarchySpec& spec, int l) {
+    return l > 0 && spec.interface != InterfaceScheme::Rohde;
+  }
+  /// Rows y + ny z of level l's own step with z0 <= z < z1: all rows, or (steppedRowsSkipGhosts)
+  /// the rows outside the ghost ring. Host row kernels only (device kernels step the block).
+  IndexView stepRows(int l, int z0, int z1) const {
+    const Box& b = levels_[l].block;
+    const int g = steppedRowsSkipGhosts(spec_, l) ? levels_[l].pad : 0;
+    std::vector<int> rows;
+    for (int z = std::max(z0, g); z < std::min(z1, b.nz - g); ++z)
+      for (int y = g; y < b.ny - g; ++y) rows.push_back(y + b.ny * z);
+    return toDevice<mem_space>("wingbeat::refinement::stepRows", rows);
+  }
 
   /// Rescaled: every level's covered cells from its child, all levels at one time.
   void restrictCovered() {
@@ -284,8 +302,8 @@ class GridHierarchy {
           faceStep_.template bulk<Op>(space_, v.a, v.b, v.params, sponge_, planes.z0, planes.z1);
         else if (l == 0)
           faceStep_.template bulk<Op>(space_, v.a, v.b, v.params, sponge_);
-        else
-          streamCollide<T, Op>(space_, v.a, v.b, v.params, {}, planes.rows);  // no rows: the whole block
+        else if (planes.rows.extent(0) > 0)  // (an empty list would mean the whole block)
+          streamCollide<T, Op>(space_, v.a, v.b, v.params, {}, planes.rows);
       }
       if (l == 0 && !faceStep_.empty()) {
         kernels::PhaseScope timed(kernels::Phase::Faces);

@@ -182,7 +182,7 @@ void planNested(const FlappingCase& c, Plan& p) {
     const int pad = l == 0 ? 0 : kernels::refinement::Nest::ghost;
     const double block = double(n[0] + 2 * pad) * double(n[1] + 2 * pad) * double(n[2] + 2 * pad);
     addLatticeLevel(p.memory, fmt::format("level {}", l), block, valueBytes(c));
-    updatesPerCoarse += std::ldexp(block, l);
+    updatesPerCoarse += double(kernels::refinement::GridHierarchy<float>::countsOf(g.spec, l).updatesPerCoarseStep);
     if (l == 0) p.memory.items.push_back({"sponge lists", block * 0.5 * (4 + valueBytes(c))});
   }
   p.cellUpdatesPerStep = updatesPerCoarse / std::ldexp(1.0, c.levels - 1);

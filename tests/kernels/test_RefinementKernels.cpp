@@ -261,10 +261,13 @@ void hookCounts(int levels) {
   EXPECT_EQ(coarse, 3);
   EXPECT_EQ(fine, 3 * (std::int64_t(1) << (levels - 1)));
   EXPECT_EQ(g.finestSteps(), fine);
-  // work per coarse step: 2^l block cells (plus re-collided cells) on level l
+  // work per coarse step: 2^l block cells (plus re-collided cells) on level l; rescaled, l > 0:
+  // less the rows of the ghost ring
   for (int l = 0; l < levels; ++l) {
     const auto st = g.stats(l);
-    EXPECT_GE(st.updatesPerCoarseStep, (std::int64_t(1) << l) * st.blockCells);
+    const Box& b = g.block(l);
+    const int skip = l > 0 && spec.interface != InterfaceScheme::Rohde ? 2 * Nest::ghost : 0;
+    EXPECT_GE(st.updatesPerCoarseStep, (std::int64_t(1) << l) * b.nx * (b.ny - skip) * (b.nz - skip));
     EXPECT_GE(st.bytes, 2 * 27 * std::int64_t(sizeof(double)) * st.blockCells);
     EXPECT_NEAR(st.tau, tauForLevel(0.8, l), 1e-15);
   }
