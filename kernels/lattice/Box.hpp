@@ -8,9 +8,9 @@
 namespace wingbeat::kernels {
 
 /// Row length (cells along x) that the automatic grid layouts round a block up to: with float
-/// populations every row then starts 32-byte aligned, where a row of 4 n + 2 cells leaves the
-/// host SIMD loads and stores of the bulk kernel 8-byte aligned and costs it about a third of
-/// its speed (measured with `wingbeat bench`, docs/RESULTS.md).
+/// populations every row then starts 32-byte aligned, where a row of 4 n + 2 cells leaves every
+/// other row's SIMD loads and stores in the bulk kernel only 8-byte aligned, which slows that
+/// kernel markedly (measured with `wingbeat bench`, docs/RESULTS.md).
 inline constexpr int kAlignedRowCells = 8;
 
 struct Box {
