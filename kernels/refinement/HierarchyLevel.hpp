@@ -34,7 +34,7 @@ struct HierarchyLevel {
   IndexView ghost;      ///< own ghost ring (l > 0), outer layer first
   int outerGhosts = 0;  ///< outer-layer cells at the front of `ghost`
   IndexView ring;       ///< coarse ring of level l+1 (if any; Rohde scheme)
-  IndexView parentRuns; ///< coarse ring of level l+1 (parents of its ghosts) as x-runs (ringRuns; rescaled)
+  IndexView parentRuns; ///< coarse ring of level l+1 (parents of its ghosts) as runs (ringRuns; rescaled)
   IndexView walls;      ///< level-0 wall-face cells
 
   /// Level l of a checked spec (checkHierarchySpec); `parent` is level l-1 (null for l = 0).

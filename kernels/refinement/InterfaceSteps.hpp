@@ -33,9 +33,8 @@ void explodeRescaled(const ExecSpace& space, const Level& v, Level& f, int sub) 
   using M = typename ExecSpace::memory_space;
   using Explode = ExplodeRescaled<T, M>;
   Explode ex{v.b.f, v.a.f, f.a.f, v.parentRuns, v.block, f.block, v.nest, T(0.5 * sub), T(v.neqScale)};
-  // dynamic: the runs along y (the x faces, last in ringRuns) cost several times a run along x
-  // (their children's stores touch one cache line per direction and fine row), so equal
-  // halves of the list leave one host thread waiting
+  // dynamic: the runs along y (the x faces, first in ringRuns) cost several times a run along
+  // x, so equal halves of the list would leave one host thread waiting
   using Policy = Kokkos::RangePolicy<ExecSpace, Kokkos::Schedule<Kokkos::Dynamic>>;
   Kokkos::parallel_for("wingbeat::refinement::ExplodeRescaled", Policy(space, 0, Explode::items(v.parentRuns)), ex);
 }

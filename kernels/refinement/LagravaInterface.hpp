@@ -267,10 +267,13 @@ struct RestrictPointLanes {
   }
 };
 
-/// The ring parents (ringCells) as runs of up to W cells, flattened (first coarse index,
-/// length, step) triples, the work items of ExplodeRescaled: runs along x (step 1) where the
-/// ring covers a row segment of two or more cells (the z and y faces), runs along y (step nx)
-/// of the cells that stand alone in their x-row (the x faces, two per row).
+/// The ring parents (ringCells) as the work items of ExplodeRescaled, flattened triples
+/// (first coarse index, length, step): first the cells that stand alone in their x-row (the x
+/// faces, two per row) as runs of up to W cells along y (step nx), then runs along x (step 1)
+/// where the ring covers a row segment of two or more cells (the z and y faces). The x-face
+/// runs come first because each costs several times a run along x (a strided gather of its
+/// stencil, scattered stores): with a dynamic schedule the short x-runs at the end then even
+/// out the threads.
 inline std::vector<int> ringRuns(const Box& coarse, const Nest& nest, int W) {
   const std::vector<int> ring = ringCells(coarse, nest);
   std::vector<char> in(std::size_t(coarse.cells()), 0);
@@ -279,48 +282,55 @@ inline std::vector<int> ringRuns(const Box& coarse, const Nest& nest, int W) {
     const int x = c % coarse.nx;
     return !(x > 0 && in[std::size_t(c - 1)]) && !(x + 1 < coarse.nx && in[std::size_t(c + 1)]);
   };
-  std::vector<int> out;
-  const auto append = [&](int c, int step, bool sameLine) {
+  // append c to the last run if it continues it by `step`, else start a run
+  const auto append = [&](std::vector<int>& out, int c, int step, bool sameLine) {
     const std::size_t m = out.size();
     if (m > 0 && sameLine && out[m - 1] == step && out[m - 2] < W && out[m - 3] + out[m - 2] * step == c)
       ++out[m - 2];
     else
       out.insert(out.end(), {c, 1, step});
   };
-  std::vector<int> walls;
+  std::vector<int> walls, rows, out;
   for (const int c : ring) {
     if (alone(c))
       walls.push_back(c);
     else
-      append(c, 1, c % coarse.nx != 0);
+      append(rows, c, 1, c % coarse.nx != 0);
   }
   const auto yKey = [&](int c) {  // z, then x, then y
     const long x = c % coarse.nx, y = (c / coarse.nx) % coarse.ny, z = c / (long(coarse.nx) * coarse.ny);
     return (z * coarse.nx + x) * coarse.ny + y;
   };
   std::sort(walls.begin(), walls.end(), [&](int a, int b) { return yKey(a) < yKey(b); });
-  for (const int c : walls) append(c, coarse.nx, (c / coarse.nx) % coarse.ny != 0);
+  for (const int c : walls) append(out, c, coarse.nx, (c / coarse.nx) % coarse.ny != 0);
+  out.insert(out.end(), rows.begin(), rows.end());
   return out;
 }
 
 /// Step 3: rebuild every fine ghost cell from the coarse post-collision states `now` (t) and
 /// `next` (t+1), blended (1 - theta) now + theta next (linear in time), the quadratic profile
 /// in space (third order), then the Hermite non-equilibrium scaled by `scale` = s_cf.
-/// One work item per run of up to W ring parents consecutive along x (ringRuns), the parents
-/// on W lanes: per direction, each stencil point is one contiguous W-wide load (and one blend),
-/// and the 8 children come from quadraticChildren (QuadraticChildren.hpp) on the lanes (the
-/// profile is linear, so blending the stencil equals blending the two profiles); then the
-/// Hermite rescaling of each child over the lanes (scaleHermiteNonEquilibriumLanes).
+/// One work item per run of up to W ring parents (ringRuns), the parents on W lanes: per
+/// direction, each stencil point is one W-wide load (and one blend), and the 8 children come
+/// from quadraticChildren (QuadraticChildren.hpp) on the lanes (the profile is linear, so
+/// blending the stencil equals blending the two profiles); then the Hermite rescaling of each
+/// child over the lanes (scaleHermiteNonEquilibriumLanes).
 /// Why lanes over parents rather than over the 8 children: a stencil value of one parent feeds
 /// 8 children, so lanes over children broadcast it and gather the 19 points of 54 SoA planes
-/// per parent; lanes over an x-run read each plane's row with one vector load. Lanes past a
-/// short run are computed and not written. On GPUs (W = 1) a thread handles one parent.
+/// per parent; lanes over an x-run read each plane's row with one vector load. A run along y
+/// (an x face) gathers its 9 distinct stencil columns (dx, dz) once, W + 2 values each, into a
+/// buffer and loads the points dy = -1, 0, +1 from it at three offsets; the next direction's
+/// columns are gathered before this one's are read, so the vector loads do not wait on the
+/// scalar stores just made. Lanes past a short run are computed and not written. On GPUs
+/// (W = 1) a thread handles one parent.
 /// Equal to the per-child evaluation of the profile to round-off (test: tests/kernels/test_InterfaceLanes.cpp).
 template <class T, class MemSpace, int W = interfaceLanes<MemSpace>>
 struct ExplodeRescaled {
   using view_type = typename PdfField<T, MemSpace>::view_type;
   static constexpr int S = QuadraticStencilPoints::count, K = 8;
+  static constexpr int kColumns = 9, kColumnLength = W + 2;  ///< runs along y: (dx, dz) columns, lanes -1 .. W
   using V = typename Lanes<T, W>::type;
+  using Column = T[kColumns][kColumnLength];
   view_type now, next, fine;
   Kokkos::View<const int*, MemSpace> runs;  ///< ringRuns(coarseBox, nest, W): (first, count, step)
   Box coarseBox, fineBox;
@@ -330,25 +340,48 @@ struct ExplodeRescaled {
   static int items(const Kokkos::View<const int*, MemSpace>& runs) { return int(runs.extent(0) / 3); }
   KOKKOS_INLINE_FUNCTION void operator()(int r) const {
     const int first = runs(3 * r), count = runs(3 * r + 1), step = runs(3 * r + 2);
+    T f[K][27][W];
+    if (step == 1)
+      rowChildren(first, f);
+    else
+      columnChildren(first, count, step, f);
+    for (int k = 0; k < K; ++k) scaleHermiteNonEquilibriumLanes<T, W>(f[k], scale);
+    store(first, count, step == 1 ? 1 : fineBox.nx, f);
+  }
+  /// The 8 children of the x-run at `first`, f[k][n][lane], before the rescaling.
+  KOKKOS_INLINE_FUNCTION void rowChildren(int first, T f[K][27][W]) const {
     int off[S];
     for (int s = 0; s < S; ++s) {
       int d[3];
       QuadraticStencilPoints::offset(s, d);
       off[s] = d[0] + coarseBox.nx * (d[1] + coarseBox.ny * d[2]);
     }
-    T f[K][27][W];
     for (int n = 0; n < 27; ++n) {
       V v[S];
-      if (step == 1)
-        loadRow(first, off, n, v);
-      else
-        loadColumn(first, count, step, off, n, v);
-      V children[K];
-      quadraticChildren<T>(v, children);
-      for (int k = 0; k < K; ++k) lanesStore<T, W>(f[k][n], children[k]);
+      loadRow(first, off, n, v);
+      childrenOf(v, n, f);
     }
-    for (int k = 0; k < K; ++k) scaleHermiteNonEquilibriumLanes<T, W>(f[k], scale);
-    store(first, count, step == 1 ? 1 : fineBox.nx, f);
+  }
+  /// As rowChildren for a run along y (cells `step` apart), the stencil from column buffers.
+  KOKKOS_INLINE_FUNCTION void columnChildren(int first, int count, int step, T f[K][27][W]) const {
+    Column col[2];
+    gatherColumns(first, count, step, 0, col[0]);
+    for (int n = 0; n < 27; ++n) {
+      if (n + 1 < 27) gatherColumns(first, count, step, n + 1, col[(n + 1) & 1]);
+      V v[S];
+      WINGBEAT_UNROLL
+      for (int s = 0; s < S; ++s) {
+        int d[3];
+        QuadraticStencilPoints::offset(s, d);
+        v[s] = lanesLoad<T, W>(&col[n & 1][(d[0] + 1) + 3 * (d[2] + 1)][1 + d[1]]);
+      }
+      childrenOf(v, n, f);
+    }
+  }
+  KOKKOS_INLINE_FUNCTION static void childrenOf(const V v[S], int n, T f[K][27][W]) {
+    V children[K];
+    quadraticChildren<T>(v, children);
+    for (int k = 0; k < K; ++k) lanesStore<T, W>(f[k][n], children[k]);
   }
   /// v[s]: direction n at stencil point s on the lanes of an x-run, blended in time. Lanes past
   /// a short run read the cells that follow it: inside the block's storage (the ring's stencil
@@ -360,22 +393,19 @@ struct ExplodeRescaled {
     WINGBEAT_UNROLL
     for (int s = 0; s < S; ++s) v[s] += theta * (lanesLoad<T, W>(&next(first + off[s], n)) - v[s]);
   }
-  /// As loadRow for a run along y (cells `step` apart); lanes past the run repeat its last cell.
-  KOKKOS_INLINE_FUNCTION void loadColumn(int first, int count, int step, const int off[S], int n, V v[S]) const {
-    std::ptrdiff_t at[W];
-    for (int l = 0; l < W; ++l) at[l] = std::ptrdiff_t(step) * (l < count ? l : count - 1);
-    WINGBEAT_UNROLL
-    for (int s = 0; s < S; ++s) {
-      const T* a = &now(first + off[s], n);
-      V c;
-      for (int l = 0; l < W; ++l) setLane(c, l, a[at[l]]);
-      if (theta != T(0)) {
-        const T* b = &next(first + off[s], n);
-        V d;
-        for (int l = 0; l < W; ++l) setLane(d, l, b[at[l]]);
-        c += theta * (d - c);
+  /// col[(dx + 1) + 3 (dz + 1)][e]: direction n, blended in time, at the run's cell e - 1 (e = 0:
+  /// the cell before its first, lanes past the run: the cell after its last) shifted by (dx, dz).
+  KOKKOS_INLINE_FUNCTION void gatherColumns(int first, int count, int step, int n, Column col) const {
+    const int plane = coarseBox.nx * coarseBox.ny;
+    for (int c = 0; c < kColumns; ++c) {
+      const int at = first + (c % 3 - 1) + plane * (c / 3 - 1);
+      const T* a = &now(at, n);
+      const T* b = &next(at, n);
+      WINGBEAT_UNROLL
+      for (int e = 0; e < kColumnLength; ++e) {
+        const std::ptrdiff_t y = std::ptrdiff_t(step) * (e - 1 < count ? e - 1 : count);
+        col[c][e] = theta == T(0) ? a[y] : a[y] + theta * (b[y] - a[y]);
       }
-      v[s] = c;
     }
   }
   /// The children of lane l: 2 l fine cells of `fineStep` (x-run: 1, y-run: fine nx) on from

@@ -98,6 +98,27 @@ TEST(ExplodeLanes, EveryLaneCountGivesThePerChildForm) {
   EXPECT_LT((laneVsReferenceError<double, 16>(0.5, 0.44)), 1e-13);
 }
 
+// ringRuns lists every ring parent exactly once, the runs along y (x faces) first.
+TEST(ExplodeLanes, RunsCoverTheRingOnce) {
+  const Box coarse{12, 10, 9};
+  const Nest nest = wingbeat::test::nestOf({3, 3, 3}, {5, 4, 3});
+  const std::vector<int> runs = ringRuns(coarse, nest, 4), ring = ringCells(coarse, nest);
+  std::vector<int> seen(std::size_t(coarse.cells()), 0);
+  bool rows = false;
+  for (std::size_t r = 0; r < runs.size(); r += 3) {
+    const int first = runs[r], count = runs[r + 1], step = runs[r + 2];
+    EXPECT_TRUE(count >= 1 && count <= 4);
+    EXPECT_TRUE(step == 1 || step == coarse.nx);
+    EXPECT_FALSE(rows && step != 1) << "runs along y come first";
+    rows = rows || step == 1;
+    for (int l = 0; l < count; ++l) ++seen[std::size_t(first + l * step)];
+  }
+  int total = 0;
+  for (const int c : ring) EXPECT_EQ(seen[std::size_t(c)], 1) << "parent " << c;
+  for (const int s : seen) total += s;
+  EXPECT_EQ(total, int(ring.size()));
+}
+
 // quadraticChildren of the stencil values p(d_s) gives p(o_k) at every child, for p in
 // {1, x, y, z, x^2, y^2, z^2, xy, xz, yz}: the profile is exact for quadratics.
 TEST(ExplodeLanes, ChildrenOfAQuadraticAreExact) {
