@@ -12,6 +12,7 @@
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <string>
+#include <type_traits>
 #include "kernels/lattice/PhaseTimer.hpp"
 #include "kernels/refinement/HierarchyLevel.hpp"
 #include "kernels/refinement/LagravaInterface.hpp"
@@ -53,16 +54,37 @@ auto coveredRowChunks(const ExecSpace& space, const Nest& n) {
       space, {0, n.lo[1], n.lo[2]}, {Lanes::chunks(n), n.lo[1] + n.nc[1], n.lo[2] + n.nc[2]});
 }
 
+/// Work item r = one covered x-row (y, z) = (lo[1] + r % nc[1], lo[2] + r / nc[1]) of level l,
+/// its chunks of `Lanes::W` cells in order.
+template <class Lanes>
+struct CoveredRow {
+  Lanes lanes;
+  KOKKOS_INLINE_FUNCTION void operator()(int r) const {
+    const Nest& n = lanes.nest;
+    const int y = n.lo[1] + r % n.nc[1], z = n.lo[2] + r / n.nc[1], chunks = Lanes::chunks(n);
+    for (int c = 0; c < chunks; ++c) lanes(c, y, z);
+  }
+};
+
+/// Launches `lanes` over level l's covered x-rows: on the host one row per work item (each
+/// thread reads long runs of the fine rows), on devices one chunk per work item.
+template <class ExecSpace, class Lanes>
+void overCoveredRows(const ExecSpace& space, const char* name, const Lanes& lanes) {
+  const Nest& n = lanes.nest;
+  if constexpr (std::is_same_v<typename ExecSpace::memory_space, Kokkos::HostSpace>)
+    Kokkos::parallel_for(name, Kokkos::RangePolicy<ExecSpace>(space, 0, n.nc[1] * n.nc[2]), CoveredRow<Lanes>{lanes});
+  else
+    Kokkos::parallel_for(name, coveredRowChunks<Lanes>(space, n), lanes);
+}
+
 template <class T, class ExecSpace, class Level>
 void restrictRescaled(const ExecSpace& space, Level& v, const Level& f) {
   PhaseScope timed(Phase::Restrict);
   using M = typename ExecSpace::memory_space;
   using Means = RestrictLanes<T, M>;
   using Points = RestrictPointLanes<T, M>;
-  Kokkos::parallel_for("wingbeat::refinement::RestrictLanes", coveredRowChunks<Means>(space, v.nest),
-                       Means{f.a.f, v.b.f, v.block, f.block, v.nest, T(1.0 / v.neqScale)});
-  Kokkos::parallel_for("wingbeat::refinement::RestrictPointLanes", coveredRowChunks<Points>(space, v.nest),
-                       Points{v.b.f, v.a.f, v.block, v.nest});
+  overCoveredRows(space, "wingbeat::refinement::RestrictLanes", Means{f.a.f, v.b.f, v.block, f.block, v.nest, T(1.0 / v.neqScale)});
+  overCoveredRows(space, "wingbeat::refinement::RestrictPointLanes", Points{v.b.f, v.a.f, v.block, v.nest});
 }
 
 template <class T, class ExecSpace, class Level>
