@@ -15,8 +15,13 @@
 // solid nodes (DeviceShape::inside; a node on the surface is solid, so q is in (0, 1] with
 // q = 1 when the neighbour lies on the surface). Segments between two outside nodes that graze the
 // body are not links. Zero-thickness plate: both sides are fluid, so one geometric crossing
-// gives two links, (x_f, i, q) and (x_f + c_i, opposite(i), 1 - q), the crossing point being
-// computed once in canonical (- side -> + side) order by both ends. Side rule: a node is on
+// gives two links, (x_f, i, q) and (x_f + c_i, opposite(i), 1 - q). Only - side nodes test
+// their segments, and each crossing writes both links (the + side end's only if that node lies
+// in the band without wrapping and is fluid), so every crossing is computed once; each end
+// keeps its own rules (its second node; a partial link is snapped to 0 or 1 unless the other
+// end is fluid in the block), so the links are those of testing each node on its own. The
+// search therefore visits the band grown by one node (a + side node's - side neighbour may
+// lie just outside). Side rule: a node is on
 // the + side iff x_b > 0, i.e. nodes exactly on the plate plane belong to the - side; the
 // - side node of such a crossing has q = 0, clamped to kMinLinkQ (so q + q' = 1 + 1e-6 for
 // that pair only). Every node therefore has exactly one side and no link is ever lost.
@@ -24,12 +29,14 @@
 // the outline gives a partial link of weight w = 1/2 + s/width (s signed distance, + inside;
 // both ends of the segment get the same w), so that links switch on and off gradually as the
 // outline sweeps across the lattice instead of all at once along an edge aligned with it.
-// Work is proportional to the band (MDRange over the band only). Does not fence; does not
+// Work is proportional to the band (MDRange over the band and one node around it). Does not fence; does not
 // reset out.count (call resetLinks once per step before the first body). Units: lattice
 // (cells, cells per step); shape in body metres. Test: tests/geometry/test_FindLinksSphere.cpp,
-// tests/geometry/test_FindLinksPlate.cpp, tests/geometry/test_FindLinksInverted.cpp
+// tests/geometry/test_FindLinksPlate.cpp (BothEndsOfACrossingMatchThePerNodeRule),
+// tests/geometry/test_FindLinksInverted.cpp
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <cstdint>
 #include <stdexcept>
 #include "geometry/LatticeFrame.hpp"
@@ -77,6 +84,7 @@ struct FindLinksKernel {
   bool periodic[3];
   double blend_m;  ///< plate edge smearing width, body metres (0: sharp)
   PlateEdgeGrid<MemSpace> edges;  ///< plates: edge lists (edges.on false: every edge visited)
+  Band own;  ///< the nodes whose links are wanted
 
   KOKKOS_INLINE_FUNCTION double crossingWeight(const double a[3], const double b[3], double& t) const {
     return edges.on ? edges.crossingWeight(shape, a, b, t) : shape.plateCrossingWeight(a, b, blend_m, t);
@@ -97,30 +105,6 @@ struct FindLinksKernel {
 
   KOKKOS_INLINE_FUNCTION bool maskedSolid(int c) const {
     return solidMask.data() != nullptr && (solidMask(c) & kSolid) != 0;
-  }
-
-  /// Plate link from fluid node (i, j, k) at x0 along c = (cx, cy, cz) to x1: false if the
-  /// segment does not cross the plate (or, smeared, carries no weight); else q and the
-  /// partial-link flags (a partial link needs its partner node x_f + c_i as fluid).
-  KOKKOS_INLINE_FUNCTION bool plateLink(int i, int j, int k, const int c[3], const double x0[3], const double x1[3],
-                                        double& q, int& flags) const {
-    const bool side0 = DeviceShape<MemSpace>::plusSide(x0);
-    if (side0 == DeviceShape<MemSpace>::plusSide(x1)) return false;
-    double t;
-    if (blend_m > 0.0) {
-      double w = side0 ? crossingWeight(x1, x0, t) : crossingWeight(x0, x1, t);
-      if (w < 1.0) {
-        const int pi = wrapOrOut(i + c[0], box.nx, periodic[0]), pj = wrapOrOut(j + c[1], box.ny, periodic[1]),
-                  pk = wrapOrOut(k + c[2], box.nz, periodic[2]);
-        if (pi < 0 || pj < 0 || pk < 0 || maskedSolid(box.index(pi, pj, pk))) w = w >= 0.5 ? 1.0 : 0.0;
-      }
-      if (w <= 0.0) return false;
-      if (w < 1.0) flags = kernels::partialLinkFlags(w);
-    } else if (!(side0 ? crossing(x1, x0, t) : crossing(x0, x1, t))) {
-      return false;
-    }
-    q = side0 ? 1.0 - t : t;
-    return true;
   }
 
   /// kLinkSecondNode if the node x_f - c_i is fluid on the same side (quadratic interpolation).
@@ -150,42 +134,107 @@ struct FindLinksKernel {
     out.body(slot) = bodyId;
   }
 
-  /// The links of node (i, j, k), collected first and appended with one reservation (in
-  /// direction order).
+  /// Links collected by one node before they are appended: its own (at most 26) and, for a
+  /// plate, those of its + side partners (at most 26).
+  struct Collected {
+    int m = 0;
+    int cell[52], node[52][3], dir[52], flags[52];
+    double q[52];
+    KOKKOS_INLINE_FUNCTION void add(int c, int i, int j, int k, int n, double qv, int f) {
+      cell[m] = c, node[m][0] = i, node[m][1] = j, node[m][2] = k, dir[m] = n, flags[m] = f;
+      q[m++] = qv < kMinLinkQ ? kMinLinkQ : (qv > 1.0 ? 1.0 : qv);
+    }
+  };
+
+  /// Closed shape: the link of fluid node (i, j, k) at x0 along direction n, if x1 is solid.
+  KOKKOS_INLINE_FUNCTION void closedLink(int i, int j, int k, int n, const double x0[3], const double x1[3],
+                                         Collected& out) const {
+    if (!shape.inside(x1)) return;
+    const int c[3] = {kernels::D3Q27::cx(n), kernels::D3Q27::cy(n), kernels::D3Q27::cz(n)};
+    const double d[3] = {x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]};
+    out.add(box.index(i, j, k), i, j, k, n, shape.solidEntry(x0, d), secondNodeFlag(i, j, k, c, x0));
+  }
+
+  /// Plate: both links of the crossing of - side node (i, j, k) at x0 and its neighbour along
+  /// n at x1, if the segment crosses: the node's own (when `mine`) and the neighbour's (when
+  /// it lies inside the block without wrapping, inside `own` and is fluid), each with the
+  /// flags plateLink gives it from its own end (the crossing is computed once).
+  KOKKOS_INLINE_FUNCTION void plateLinks(int i, int j, int k, int n, const double x0[3], const double x1[3], bool mine,
+                                         Collected& out) const {
+    const int c[3] = {kernels::D3Q27::cx(n), kernels::D3Q27::cy(n), kernels::D3Q27::cz(n)};
+    const int pi = i + c[0], pj = j + c[1], pk = k + c[2];
+    const bool partner = own.contains(pi, pj, pk) && !maskedSolid(box.index(pi, pj, pk));
+    if (!mine && !partner) return;
+    double t, w = 1.0;
+    if (!crossingOf(x0, x1, t, w)) return;
+    if (mine) {  // the partner end decides the partial link: snapped unless it is fluid in the block
+      const bool fluid = pi >= 0 && pi < box.nx && pj >= 0 && pj < box.ny && pk >= 0 && pk < box.nz &&
+                         !maskedSolid(box.index(pi, pj, pk));
+      const double wm = w < 1.0 && !fluid ? (w >= 0.5 ? 1.0 : 0.0) : w;
+      if (wm > 0.0) out.add(box.index(i, j, k), i, j, k, n, t, partialFlags(wm) | secondNodeFlag(i, j, k, c, x0));
+    }
+    if (partner) {  // this node is its partner end: fluid in the block unless masked
+      const double wp = w < 1.0 && maskedSolid(box.index(i, j, k)) ? (w >= 0.5 ? 1.0 : 0.0) : w;
+      const int cb[3] = {-c[0], -c[1], -c[2]};
+      if (wp > 0.0)
+        out.add(box.index(pi, pj, pk), pi, pj, pk, kernels::D3Q27::opposite(n), 1.0 - t,
+                partialFlags(wp) | secondNodeFlag(pi, pj, pk, cb, x1));
+    }
+  }
+  /// The plate crossing of segment x0 (- side) -> x1 (+ side): parameter t from x0 and, smeared,
+  /// the weight w (false: no crossing, or no weight).
+  KOKKOS_INLINE_FUNCTION bool crossingOf(const double x0[3], const double x1[3], double& t, double& w) const {
+    if (blend_m > 0.0) {
+      w = crossingWeight(x0, x1, t);
+      return w > 0.0;
+    }
+    return crossing(x0, x1, t);
+  }
+  KOKKOS_INLINE_FUNCTION static int partialFlags(double w) { return w < 1.0 ? kernels::partialLinkFlags(w) : 0; }
+
+  /// The links of node (i, j, k), collected first and appended with one reservation. Closed
+  /// shapes: the node's own links, if it is fluid and inside `own`. Plates: only nodes on the -
+  /// side look: each of their segments that crosses the plate is computed once and gives both
+  /// ends' links (plateLinks); a + side node's links come from its - side neighbours, so
+  /// findLinks visits `own` grown by one node.
   KOKKOS_INLINE_FUNCTION void operator()(int i, int j, int k) const {
     if (visited.data() != nullptr) Kokkos::atomic_increment(&visited());
-    const int cell = box.index(i, j, k);
-    if (maskedSolid(cell)) return;
+    const bool plate = !shape.closed();
+    const bool mine = own.contains(i, j, k) && !maskedSolid(box.index(i, j, k));
+    if (!plate && !mine) return;
     double x0[3];
     xf.toBody(i, j, k, x0);
     if (shape.farFrom(x0, reach_m)) return;
-    const bool plate = !shape.closed();
-    if (!plate && shape.inside(x0)) return;
-    int dirs[26], flagsOf[26], m = 0;
-    double qs[26];
+    if (plate ? DeviceShape<MemSpace>::plusSide(x0) : shape.inside(x0)) return;
+    Collected links;
     for (int n = 0; n < 27; ++n) {
       if (n == kernels::D3Q27::rest) continue;
-      const int c[3] = {kernels::D3Q27::cx(n), kernels::D3Q27::cy(n), kernels::D3Q27::cz(n)};
       double x1[3];
-      xf.toBody(i + c[0], j + c[1], k + c[2], x1);
-      double q = 1.0;
-      int flags = 0;
-      if (plate) {
-        if (!plateLink(i, j, k, c, x0, x1, q, flags)) continue;
-      } else {
-        if (!shape.inside(x1)) continue;
-        const double d[3] = {x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]};
-        q = shape.solidEntry(x0, d);
+      xf.toBody(i + kernels::D3Q27::cx(n), j + kernels::D3Q27::cy(n), k + kernels::D3Q27::cz(n), x1);
+      if (!plate) {
+        closedLink(i, j, k, n, x0, x1, links);
+      } else if (DeviceShape<MemSpace>::plusSide(x1)) {
+        plateLinks(i, j, k, n, x0, x1, mine, links);
       }
-      dirs[m] = n;
-      qs[m] = q < kMinLinkQ ? kMinLinkQ : (q > 1.0 ? 1.0 : q);
-      flagsOf[m++] = flags | secondNodeFlag(i, j, k, c, x0);
     }
-    if (m == 0) return;
-    const int first = out.reserve(m);
-    for (int e = 0; e < m && first + e < out.capacity(); ++e) write(first + e, cell, i, j, k, dirs[e], qs[e], flagsOf[e]);
+    if (links.m == 0) return;
+    const int first = out.reserve(links.m);
+    for (int e = 0; e < links.m && first + e < out.capacity(); ++e)
+      write(first + e, links.cell[e], links.node[e][0], links.node[e][1], links.node[e][2], links.dir[e], links.q[e],
+            links.flags[e]);
   }
 };
+
+/// `band` grown by one node on every side, clipped to `box`.
+inline Band grownInside(const Band& band, const kernels::Box& box) {
+  const int n[3] = {box.nx, box.ny, box.nz};
+  Band g = band;
+  for (int d = 0; d < 3; ++d) {
+    g.lo[d] = std::max(0, band.lo[d] - 1);
+    g.hi[d] = std::min(n[d], band.hi[d] + 1);
+  }
+  return g;
+}
 
 /// Appends the links of one body to `out` (see the header comment for every field).
 /// `band`: nodes to search, usually Shape::band(pose, frame) (body bounds + 2 cells).
@@ -209,10 +258,13 @@ void findLinks(const ExecSpace& space, const DeviceShape<typename ExecSpace::mem
                          bodyId,
                          {options.periodic[0], options.periodic[1], options.periodic[2]},
                          blend_m,
-                         options.plateEdges};
+                         options.plateEdges,
+                         band};
+  // a plate's + side links are written by their - side neighbours: visit one node more
+  const Band look = shape.closed() ? band : grownInside(band, frame.box);
   Kokkos::parallel_for("wingbeat::geometry::FindLinks",
                        Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left>>(
-                           space, {band.lo[0], band.lo[1], band.lo[2]}, {band.hi[0], band.hi[1], band.hi[2]}),
+                           space, {look.lo[0], look.lo[1], look.lo[2]}, {look.hi[0], look.hi[1], look.hi[2]}),
                        k);
 }
 

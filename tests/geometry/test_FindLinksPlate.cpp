@@ -9,7 +9,7 @@
 //  - the Eristalis planform, rotated and moving with (V, ω) about a point x_O != O: the
 //    brute-force count (Eigen transform + host point-in-polygon) matches, every cut point
 //    lies on the plate plane (|x_b| < 1e-9 dx) and inside the outline, and the wall
-//    velocity equals (V + ω × (x_cut - x_O)) dt/dx to 1e-14; visited nodes = band;
+//    velocity equals (V + ω × (x_cut - x_O)) dt/dx to 1e-14; visited nodes = band grown by one;
 //  - the smeared outline (partial links near the edge): weights against a host signed
 //    distance, equal at both ends of a crossing, weighted count = blocked area.
 #include <gtest/gtest.h>
@@ -151,7 +151,7 @@ void axisAlignedPlate() {
     EXPECT_EQ(l.body, 1);
   }
   checkPairs(got, f.box, 1e-12);
-  EXPECT_EQ(visited, band.cells());
+  EXPECT_EQ(visited, grownInside(band, f.box).cells());  // + side links come from - side neighbours
   EXPECT_LT(band.cells() * 3, f.box.cells());  // a thin slab around the plate
 }
 TEST(GeometryFindLinks, AxisAlignedPlateBothSidesAndPairs) { axisAlignedPlate<Kokkos::DefaultExecutionSpace>(); }
@@ -205,7 +205,7 @@ void movingRotatedPlanform() {
   long long visited = 0;
   Band band;
   const auto got = runPlate<ExecSpace>(s, m, f, 60000, &visited, &band);
-  EXPECT_EQ(visited, band.cells());
+  EXPECT_EQ(visited, grownInside(band, f.box).cells());
 
   // brute force over the whole block with the Eigen transform and the host polygon test
   const auto& outline = wing.outline();
@@ -295,3 +295,85 @@ void smearedOutline() {
   EXPECT_NEAR(double(sharp.size()) / expected, 1.0, 0.03);
 }
 TEST(GeometryFindLinks, SmearedOutlineWeightsAndBlockedArea) { smearedOutline<Kokkos::DefaultExecutionSpace>(); }
+
+namespace {
+
+/// The links of one plate node by the per-node rule (each end of a crossing on its own: the
+/// node's own side, canonical - -> + crossing, weight snapped unless the partner node is fluid
+/// in the block), with the kernel's own helpers.
+void perNodeLinks(const FindLinksKernel<Kokkos::HostSpace>& k, int i, int j, int kk, std::vector<HostLink>& out) {
+  const Box& b = k.box;
+  const int cell = b.index(i, j, kk);
+  if (k.maskedSolid(cell)) return;
+  double x0[3];
+  k.xf.toBody(i, j, kk, x0);
+  if (k.shape.farFrom(x0, k.reach_m)) return;
+  for (int n = 0; n < 27; ++n) {
+    if (n == D::rest) continue;
+    const int c[3] = {D::cx(n), D::cy(n), D::cz(n)};
+    double x1[3];
+    k.xf.toBody(i + c[0], j + c[1], kk + c[2], x1);
+    const bool side0 = DeviceShape<Kokkos::HostSpace>::plusSide(x0);
+    if (side0 == DeviceShape<Kokkos::HostSpace>::plusSide(x1)) continue;
+    double t;
+    double w = side0 ? k.crossingWeight(x1, x0, t) : k.crossingWeight(x0, x1, t);
+    const int pi = i + c[0], pj = j + c[1], pk = kk + c[2];
+    const bool fluid = pi >= 0 && pi < b.nx && pj >= 0 && pj < b.ny && pk >= 0 && pk < b.nz && !k.maskedSolid(b.index(pi, pj, pk));
+    if (w < 1.0 && !fluid) w = w >= 0.5 ? 1.0 : 0.0;
+    if (w <= 0.0) continue;
+    HostLink l;
+    l.cell = cell;
+    l.dir = n;
+    l.q = std::clamp(side0 ? 1.0 - t : t, kMinLinkQ, 1.0);
+    l.flags = (w < 1.0 ? wingbeat::kernels::partialLinkFlags(w) : 0) | k.secondNodeFlag(i, j, kk, c, x0);
+    out.push_back(l);
+  }
+}
+
+}  // namespace
+
+// Each crossing is computed once, by its - side node, for both ends. Against the per-node rule
+// on a band that cuts through the plate (nodes outside it get no links, their neighbours
+// inside do) and with solid nodes scattered near the plate (smeared outline: a partial link
+// whose partner is solid snaps to 0 or 1): the same links, q and flags.
+TEST(GeometryFindLinks, BothEndsOfACrossingMatchThePerNodeRule) {
+  using Mem = Kokkos::HostSpace;
+  using Exec = Kokkos::DefaultHostExecutionSpace;
+  const LatticeFrame f = planformFrame();
+  const Shape s = Shape::plate(Planform::named("eristalis"));
+  const RigidMotion m(planformPose(), Eigen::Vector3d(1.5, -0.7, 0.4), Eigen::Vector3d(300.0, -150.0, 600.0));
+  Band band = s.band(m.pose, f);
+  band.hi[2] = (band.lo[2] + band.hi[2]) / 2;  // cut through the plate
+  band.lo[0] += 3;
+  Kokkos::View<std::uint8_t*, Mem> mask("mask", f.box.cells());
+  for (int c = 0; c < int(f.box.cells()); c += 7) mask(c) = kSolid;
+  FindLinksOptions<Mem> opt;
+  opt.solidMask = mask;
+  opt.plateEdgeBlend_cells = 1.0;
+  BoundaryLinks<Mem> links(60000, "wingbeat::test.links");
+  const auto shape = s.toDevice<Mem>();
+  resetLinks(Exec{}, links);
+  findLinks(Exec{}, shape, m.pod(), f, 0, band, links, opt);
+  Exec{}.fence();
+  bool over = true;
+  const auto got = byKey(copyLinksToHost(links, &over));
+  ASSERT_FALSE(over);
+  const FindLinksKernel<Mem> k{shape, LatticeTransform::make(m.pod(), f), f.box, links, mask, {},
+                               1.7320508075688772 * f.dx_m * (1.0 + 1e-12), 0, {false, false, false},
+                               f.dx_m, {}, band};
+  std::vector<HostLink> ref;
+  for (int z = band.lo[2]; z < band.hi[2]; ++z)
+    for (int y = band.lo[1]; y < band.hi[1]; ++y)
+      for (int x = band.lo[0]; x < band.hi[0]; ++x) perNodeLinks(k, x, y, z, ref);
+  ASSERT_GT(ref.size(), 1000u);
+  int partial = 0;
+  EXPECT_EQ(got.size(), ref.size());
+  for (const auto& l : ref) {
+    auto it = got.find({l.cell, l.dir});
+    ASSERT_NE(it, got.end()) << "missing link " << l.cell << " " << l.dir;
+    EXPECT_EQ(it->second.q, l.q);
+    EXPECT_EQ(it->second.flags, l.flags);
+    partial += (l.flags & wingbeat::kernels::kLinkPartial) ? 1 : 0;
+  }
+  EXPECT_GT(partial, 50);
+}
