@@ -29,8 +29,8 @@
 // the outline gives a partial link of weight w = 1/2 + s/width (s signed distance, + inside;
 // both ends of the segment get the same w), so that links switch on and off gradually as the
 // outline sweeps across the lattice instead of all at once along an edge aligned with it.
-// Work is proportional to the band (MDRange over the band and one node around it). Does not fence; does not
-// reset out.count (call resetLinks once per step before the first body). Units: lattice
+// Work is proportional to the band (MDRange over the band and one node around it). Does not
+// fence; does not reset out.count (call resetLinks once per step before the first body). Units: lattice
 // (cells, cells per step); shape in body metres. Test: tests/geometry/test_FindLinksSphere.cpp,
 // tests/geometry/test_FindLinksPlate.cpp (BothEndsOfACrossingMatchThePerNodeRule),
 // tests/geometry/test_FindLinksInverted.cpp
@@ -158,7 +158,7 @@ struct FindLinksKernel {
   /// Plate: both links of the crossing of - side node (i, j, k) at x0 and its neighbour along
   /// n at x1, if the segment crosses: the node's own (when `mine`) and the neighbour's (when
   /// it lies inside the block without wrapping, inside `own` and is fluid), each with the
-  /// flags plateLink gives it from its own end (the crossing is computed once).
+  /// flags of its own end: second node, partial weight (the crossing is computed once).
   KOKKOS_INLINE_FUNCTION void plateLinks(int i, int j, int k, int n, const double x0[3], const double x1[3], bool mine,
                                          Collected& out) const {
     const int c[3] = {kernels::D3Q27::cx(n), kernels::D3Q27::cy(n), kernels::D3Q27::cz(n)};

@@ -66,8 +66,9 @@ struct CoveredRow {
   }
 };
 
-/// Launches `lanes` over level l's covered x-rows: on the host one row per work item (each
-/// thread reads long runs of the fine rows), on devices one chunk per work item.
+/// Launches `lanes` over level l's covered x-rows: on the host one row per work item, statically
+/// split over z-major rows (faster than MDRange tiles, which interleave z-planes, in the
+/// restriction and in the coarse step after it), on devices one chunk per work item.
 template <class ExecSpace, class Lanes>
 void overCoveredRows(const ExecSpace& space, const char* name, const Lanes& lanes) {
   const Nest& n = lanes.nest;
