@@ -163,13 +163,16 @@ struct FindLinksKernel {
                                          Collected& out) const {
     const int c[3] = {kernels::D3Q27::cx(n), kernels::D3Q27::cy(n), kernels::D3Q27::cz(n)};
     const int pi = i + c[0], pj = j + c[1], pk = k + c[2];
-    const bool partner = own.contains(pi, pj, pk) && !maskedSolid(box.index(pi, pj, pk));
+    // the other end: fluid in the block (periodic faces wrap, as for the second node); its own
+    // link is wanted only inside `own`, where it is not wrapped
+    const int wi = wrapOrOut(pi, box.nx, periodic[0]), wj = wrapOrOut(pj, box.ny, periodic[1]),
+              wk = wrapOrOut(pk, box.nz, periodic[2]);
+    const bool fluid = wi >= 0 && wj >= 0 && wk >= 0 && !maskedSolid(box.index(wi, wj, wk));
+    const bool partner = fluid && own.contains(pi, pj, pk);
     if (!mine && !partner) return;
     double t, w = 1.0;
     if (!crossingOf(x0, x1, t, w)) return;
-    if (mine) {  // the partner end decides the partial link: snapped unless it is fluid in the block
-      const bool fluid = pi >= 0 && pi < box.nx && pj >= 0 && pj < box.ny && pk >= 0 && pk < box.nz &&
-                         !maskedSolid(box.index(pi, pj, pk));
+    if (mine) {  // the other end decides the partial link: snapped unless it is fluid
       const double wm = w < 1.0 && !fluid ? (w >= 0.5 ? 1.0 : 0.0) : w;
       if (wm > 0.0) out.add(box.index(i, j, k), i, j, k, n, t, partialFlags(wm) | secondNodeFlag(i, j, k, c, x0));
     }
