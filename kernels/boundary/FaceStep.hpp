@@ -173,6 +173,31 @@ class FaceStep {
     launchRows<Op>(space, src, dst, p, sponge, planeRows(rows_, rowsAt_, z0, z1));
   }
 
+  /// The interior and the face rows (y + ny z, in order) on the host (stepsPlanes() only): a
+  /// block cut along y or z steps the subsets it owns (kernels/refinement/GridHierarchy.hpp).
+  struct Rows {
+    IndexView interior, face;
+  };
+  std::pair<std::vector<int>, std::vector<int>> hostRows() const {
+    const auto copy = [](const IndexView& rows) {
+      const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace{}, rows);
+      return std::vector<int>(h.data(), h.data() + h.extent(0));
+    };
+    return {copy(interior_), copy(rows_)};
+  }
+  /// The interior rows of `rows` (subsets of hostRows).
+  template <class Op>
+  void bulk(const ExecSpace& space, const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
+            const CollisionParams<T>& p, const SpongeProfile<T, mem_space>& sponge, const Rows& rows) const {
+    bulkRows<Op>(space, src, dst, p, sponge, rows.interior);
+  }
+  /// The face rows of `rows` (after bulk of the same rows).
+  template <class Op>
+  void run(const ExecSpace& space, const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
+           const CollisionParams<T>& p, const SpongeProfile<T, mem_space>& sponge, const Rows& rows) const {
+    launchRows<Op>(space, src, dst, p, sponge, rows.face);
+  }
+
   std::int64_t cellCount() const { return count_; }
   bool empty() const { return count_ == 0; }
   /// The rows off the y/z faces of the step src -> dst (every row when not split).
@@ -218,6 +243,14 @@ class FaceStep {
     k.profiles = profiles_;
     k.sponge = sponge;
     return k;
+  }
+
+  template <class Op>
+  void bulkRows(const ExecSpace& space, const PdfField<T, mem_space>& src, PdfField<T, mem_space>& dst,
+                const CollisionParams<T>& p, const SpongeProfile<T, mem_space>& sponge, const IndexView& rows) const {
+    if (rows.extent(0) == 0) return;
+    if (!xFaces_) streamCollide<T, Op>(space, src, dst, p, sponge, rows);
+    else launchRows<Op>(space, src, dst, p, sponge, rows);
   }
 
   template <class Op>

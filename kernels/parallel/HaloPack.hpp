@@ -53,32 +53,70 @@ struct PlaneSegment {
   std::int64_t length() const { return std::int64_t(dirs.count) * (x1 - x0) * (y1 - y0); }
 };
 
-/// One value per (x, y, direction k) of a segment: x fastest, so the x-runs are contiguous
-/// in both the plane and the buffer (vector loads on a host, coalesced on a GPU); no index
-/// division per value.
+/// A box lo <= (x, y, z) < hi of a block and a set of directions: the part of a nested
+/// level's overlap that a decomposed hierarchy copies (src/parallel/mpi/SlabHierarchyFlow.hpp),
+/// whatever its cut axis; a PlaneSegment is the box of one plane. Buffer order:
+/// direction-major, then z, y, x fastest.
+struct BoxSegment {
+  int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  ZCrossing dirs;
+  std::int64_t cells() const {
+    std::int64_t n = 1;
+    for (int a = 0; a < 3; ++a) n *= hi[a] > lo[a] ? hi[a] - lo[a] : 0;
+    return n;
+  }
+  std::int64_t length() const { return std::int64_t(dirs.count) * cells(); }
+};
+
+/// One value per (x, y, z, direction k) of a box segment: x fastest, so the x-runs are
+/// contiguous in both the block and the buffer (vector loads on a host, coalesced on a GPU); no
+/// index division per value.
 template <class T, class MemSpace, bool Pack>
-struct SegmentCopy {
+struct BoxCopy {
   typename PdfField<T, MemSpace>::view_type f;
   Kokkos::View<T*, MemSpace> buffer;
-  PlaneSegment seg;
+  BoxSegment seg;
   Box box;
   std::int64_t offset = 0;
-  KOKKOS_INLINE_FUNCTION void operator()(int x, int y, int k) const {
-    const std::int64_t w = seg.x1 - seg.x0, h = seg.y1 - seg.y0;
-    const std::int64_t i = offset + (x - seg.x0) + w * ((y - seg.y0) + h * k);
-    const std::int64_t cell = box.index(x, y, seg.z);
+  KOKKOS_INLINE_FUNCTION void operator()(int x, int y, int z, int k) const {
+    const std::int64_t w = seg.hi[0] - seg.lo[0], h = seg.hi[1] - seg.lo[1], d = seg.hi[2] - seg.lo[2];
+    const std::int64_t i = offset + (x - seg.lo[0]) + w * ((y - seg.lo[1]) + h * ((z - seg.lo[2]) + d * k));
+    const std::int64_t cell = box.index(x, y, z);
     if constexpr (Pack) buffer(i) = f(cell, seg.dirs.dir[k]);
     else f(cell, seg.dirs.dir[k]) = buffer(i);
   }
 };
 
+/// A BoxCopy of one plane, launched over (x, y, k).
+template <class T, class MemSpace, bool Pack>
+struct PlaneCopy {
+  BoxCopy<T, MemSpace, Pack> copy;
+  KOKKOS_INLINE_FUNCTION void operator()(int x, int y, int k) const { copy(x, y, copy.seg.lo[2], k); }
+};
+
 /// Copies `seg` between `pdf` and buffer[offset, offset + seg.length()). Does not fence.
+template <bool Pack, class T, class ExecSpace>
+void copyBox(const ExecSpace& space, const PdfField<T, typename ExecSpace::memory_space>& pdf, const BoxSegment& seg,
+             const Kokkos::View<T*, typename ExecSpace::memory_space>& buffer, std::int64_t offset) {
+  if (seg.length() <= 0) return;
+  BoxCopy<T, typename ExecSpace::memory_space, Pack> k{pdf.f, buffer, seg, pdf.box, offset};
+  using Policy = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<4, Kokkos::Iterate::Left, Kokkos::Iterate::Left>>;
+  const int w = seg.hi[0] - seg.lo[0], tile = w < 256 ? w : 256;  // one x-run per tile (a GPU block of <= 256)
+  Kokkos::parallel_for(Pack ? "wingbeat::HaloPackBox" : "wingbeat::HaloUnpackBox",
+                       Policy(space, {seg.lo[0], seg.lo[1], seg.lo[2], 0},
+                              {seg.hi[0], seg.hi[1], seg.hi[2], seg.dirs.count}, {tile, 1, 1, 1}),
+                       k);
+}
+
+/// Copies `seg` between `pdf` and buffer[offset, offset + seg.length()) (the layout of its
+/// BoxSegment). Does not fence.
 template <bool Pack, class T, class ExecSpace>
 void copySegment(const ExecSpace& space, const PdfField<T, typename ExecSpace::memory_space>& pdf,
                  const PlaneSegment& seg, const Kokkos::View<T*, typename ExecSpace::memory_space>& buffer,
                  std::int64_t offset) {
   if (seg.length() <= 0) return;
-  SegmentCopy<T, typename ExecSpace::memory_space, Pack> k{pdf.f, buffer, seg, pdf.box, offset};
+  const BoxSegment box{{seg.x0, seg.y0, seg.z}, {seg.x1, seg.y1, seg.z + 1}, seg.dirs};
+  PlaneCopy<T, typename ExecSpace::memory_space, Pack> k{{pdf.f, buffer, box, pdf.box, offset}};
   using Policy = Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left, Kokkos::Iterate::Left>>;
   const int tile = seg.x1 - seg.x0 < 256 ? seg.x1 - seg.x0 : 256;  // one x-run per tile (a GPU block of <= 256)
   Kokkos::parallel_for(Pack ? "wingbeat::HaloPackSegment" : "wingbeat::HaloUnpackSegment",

@@ -25,6 +25,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 #include "kernels/boundary/FaceBoundary.hpp"
@@ -61,7 +62,8 @@ class GridHierarchy {
     sponge_ = makeSpongeProfile<T, mem_space>(b0, spec.faces, spec.sponge);
     schedule_ = SubcycleSchedule(L, spec.interface);
     stepPlanes_.resize(std::size_t(L));
-    for (int l = 1; l < L; ++l) stepPlanes_[std::size_t(l)].rows = stepRows(l, 0, levels_[l].block.nz);
+    for (int l = 1; l < L; ++l)
+      stepPlanes_[std::size_t(l)].rest = {toDevice<mem_space>("wingbeat::refinement::stepRows", stepRows(l)), {}};
   }
 
   int levels() const { return int(levels_.size()); }
@@ -96,14 +98,40 @@ class GridHierarchy {
   /// covered cells only; restriction = true): a decomposed hierarchy refreshes level l's overlap
   /// planes there (src/parallel/mpi/SlabHierarchyFlow.hpp).
   std::function<void(int, bool)> afterLevelUpdate;
-  /// Restricts every own step of level l to its block planes z0 <= z < z1 (host row kernels;
-  /// elsewhere the whole block is stepped): a decomposed hierarchy steps only the planes it
-  /// owns, since it copies the others from their owners after every step
-  /// (src/parallel/mpi/SlabHierarchyFlow.hpp). Per cell the arithmetic of the whole step.
-  /// Rows of the ghost ring stay out either way (stepRows).
-  void setStepPlanes(int l, int z0, int z1) {
-    stepPlanes_.at(std::size_t(l)) = {true, z0, z1, stepRows(l, z0, z1)};
+  /// Restricts every own step of level l to its block planes lo <= c < hi along `axis` (1: y,
+  /// 2: z; the step's rows run along x) (host row kernels; elsewhere the whole block is
+  /// stepped): a decomposed hierarchy steps only the planes it owns, since it copies the others
+  /// from their owners after every step (src/parallel/mpi/SlabHierarchyFlow.hpp). The rows of
+  /// the planes in `first` (ranges [a, b)) are stepped first, then afterFirstRows runs, then
+  /// the other rows: the owner sends those planes while it steps the rest. Per cell the
+  /// arithmetic of the whole step. Rows of the ghost ring stay out either way (stepRows).
+  void setStepPlanes(int l, int axis, int lo, int hi, const std::vector<std::pair<int, int>>& first = {}) {
+    if (axis != 1 && axis != 2) throw std::invalid_argument("setStepPlanes: the planes are normal to y or z");
+    StepPlanes& s = stepPlanes_.at(std::size_t(l));
+    s = {true, {}, {}};
+    if (l == 0 && !faceStep_.stepsPlanes()) return;
+    const Box& b = levels_[l].block;
+    const auto at = [&](int row) { return axis == 1 ? row % b.ny : row / b.ny; };
+    const auto isFirst = [&](int row) {
+      for (const auto& [a, e] : first)
+        if (at(row) >= a && at(row) < e) return true;
+      return false;
+    };
+    std::vector<int> all[2] = {};
+    if (l > 0) all[0] = stepRows(l);
+    else std::tie(all[0], all[1]) = faceStep_.hostRows();
+    std::vector<int> head[2], tail[2];
+    for (int k = 0; k < 2; ++k)
+      for (int row : all[k])
+        if (at(row) >= lo && at(row) < hi) (isFirst(row) ? head[k] : tail[k]).push_back(row);
+    s.first = {toDevice<mem_space>("wingbeat::refinement::firstRows", head[0]),
+               toDevice<mem_space>("wingbeat::refinement::firstRows", head[1])};
+    s.rest = {toDevice<mem_space>("wingbeat::refinement::stepRows", tail[0]),
+              toDevice<mem_space>("wingbeat::refinement::stepRows", tail[1])};
   }
+  /// Hook of a split own step (setStepPlanes with `first` planes): afterFirstRows(l, state)
+  /// once the first planes of level l hold their new values in `state` (not yet current).
+  std::function<void(int, const field_type&)> afterFirstRows;
   /// Replaces level 0's absorbing layer (a decomposed level 0 takes the whole block's, cut to its
   /// planes).
   void setSpongeProfile(const SpongeProfile<T, mem_space>& profile) { sponge_ = profile; }
@@ -256,15 +284,39 @@ class GridHierarchy {
   static bool steppedRowsSkipGhosts(const HierarchySpec& spec, int l) {
     return l > 0 && spec.interface != InterfaceScheme::Rohde;
   }
-  /// Rows y + ny z of level l's own step with z0 <= z < z1: all rows, or (steppedRowsSkipGhosts)
-  /// the rows outside the ghost ring. Host row kernels only (device kernels step the block).
-  IndexView stepRows(int l, int z0, int z1) const {
+  /// Rows y + ny z of level l > 0's own step: all rows, or (steppedRowsSkipGhosts) the rows
+  /// outside the ghost ring. Host row kernels only (device kernels step the block).
+  std::vector<int> stepRows(int l) const {
     const Box& b = levels_[l].block;
     const int g = steppedRowsSkipGhosts(spec_, l) ? levels_[l].pad : 0;
     std::vector<int> rows;
-    for (int z = std::max(z0, g); z < std::min(z1, b.nz - g); ++z)
+    for (int z = g; z < b.nz - g; ++z)
       for (int y = g; y < b.ny - g; ++y) rows.push_back(y + b.ny * z);
-    return toDevice<mem_space>("wingbeat::refinement::stepRows", rows);
+    return rows;
+  }
+  /// Rows of an own step: level 0's interior and face rows (FaceStep), or a finer level's rows
+  /// (bulk; face empty).
+  struct RowSet {
+    IndexView bulk, face;
+  };
+  template <class Op>
+  void stepRowSet(int l, const RowSet& rows) {
+    Level& v = levels_[l];
+    if (l > 0) {
+      kernels::PhaseScope timed(kernels::Phase::Bulk);
+      if (rows.bulk.extent(0) > 0)  // (an empty list would mean the whole block)
+        streamCollide<T, Op>(space_, v.a, v.b, v.params, {}, rows.bulk);
+      return;
+    }
+    const typename FaceStep<T, ExecSpace>::Rows r{rows.bulk, rows.face};
+    {
+      kernels::PhaseScope timed(kernels::Phase::Bulk);
+      faceStep_.template bulk<Op>(space_, v.a, v.b, v.params, sponge_, r);
+    }
+    if (!faceStep_.empty()) {
+      kernels::PhaseScope timed(kernels::Phase::Faces);
+      faceStep_.template run<Op>(space_, v.a, v.b, v.params, sponge_, r);
+    }
   }
 
   /// Rescaled: every level's covered cells from its child, all levels at one time.
@@ -295,22 +347,21 @@ class GridHierarchy {
     withCollision(spec_.collision, [&](auto op) {
       using Op = decltype(op);
       const StepPlanes& planes = stepPlanes_[std::size_t(l)];
-      const bool faceRanges = l == 0 && planes.set && faceStep_.stepsPlanes();
-      {
-        kernels::PhaseScope timed(kernels::Phase::Bulk);
-        if (faceRanges)
-          faceStep_.template bulk<Op>(space_, v.a, v.b, v.params, sponge_, planes.z0, planes.z1);
-        else if (l == 0)
+      if (l > 0 || (planes.set && faceStep_.stepsPlanes())) {
+        if (planes.first.bulk.extent(0) + planes.first.face.extent(0) > 0) {
+          stepRowSet<Op>(l, planes.first);
+          if (afterFirstRows) afterFirstRows(l, v.b);
+        }
+        stepRowSet<Op>(l, planes.rest);
+      } else {
+        {
+          kernels::PhaseScope timed(kernels::Phase::Bulk);
           faceStep_.template bulk<Op>(space_, v.a, v.b, v.params, sponge_);
-        else if (planes.rows.extent(0) > 0)  // (an empty list would mean the whole block)
-          streamCollide<T, Op>(space_, v.a, v.b, v.params, {}, planes.rows);
-      }
-      if (l == 0 && !faceStep_.empty()) {
-        kernels::PhaseScope timed(kernels::Phase::Faces);
-        if (faceRanges)
-          faceStep_.template run<Op>(space_, v.a, v.b, v.params, sponge_, planes.z0, planes.z1);
-        else
+        }
+        if (!faceStep_.empty()) {
+          kernels::PhaseScope timed(kernels::Phase::Faces);
           faceStep_.template run<Op>(space_, v.a, v.b, v.params, sponge_);
+        }
       }
       if (l > 0 && rohde()) {
         // first sub-step: the inner layer keeps the bulk kernel's pull + collide (complete pull)
@@ -335,8 +386,8 @@ class GridHierarchy {
   /// setStepPlanes of a level (not set: the whole block)
   struct StepPlanes {
     bool set = false;
-    int z0 = 0, z1 = 0;
-    IndexView rows;
+    RowSet first;  ///< stepped first (then afterFirstRows)
+    RowSet rest;   ///< then these
   };
   std::vector<StepPlanes> stepPlanes_;
   SubcycleSchedule schedule_;  ///< one level-0 step, linearised

@@ -29,6 +29,9 @@ enum class AngleForm { Sine, Cosine, Fourier, Csv };
 /// kinematics.*_smoothing: how sampled (CSV) angles are smoothed before differentiation.
 enum class CsvSmoothing { Fourier, LowPass };
 
+/// lbm.cut_axis: the axis along which nested grids are cut into slabs over MPI ranks.
+enum class CutAxis { Auto, Y, Z };
+
 /// Values of a choice enum E in the case-file order, and their names.
 template <class E>
 struct CaseChoice;
@@ -81,6 +84,12 @@ template <>
 struct CaseChoice<CsvSmoothing> {
   static constexpr std::array values{CsvSmoothing::Fourier, CsvSmoothing::LowPass};
   static std::string name(CsvSmoothing s) { return s == CsvSmoothing::Fourier ? "fourier" : "lowpass"; }
+};
+
+template <>
+struct CaseChoice<CutAxis> {
+  static constexpr std::array values{CutAxis::Auto, CutAxis::Y, CutAxis::Z};
+  static std::string name(CutAxis a) { return a == CutAxis::Auto ? "auto" : a == CutAxis::Y ? "y" : "z"; }
 };
 
 template <>

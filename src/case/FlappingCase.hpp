@@ -65,6 +65,7 @@ struct FlappingCase {
   int levels = 1;            ///< nested grid levels (1: one uniform grid)
   int levelMarginCells = 6;  ///< margin of each level around the next finer one, its own cells
   kernels::refinement::InterfaceScheme interface = kernels::refinement::InterfaceScheme::Rescaled;  ///< coarse-fine coupling
+  CutAxis cutAxis = CutAxis::Auto;  ///< nested grids on several MPI ranks: the slab axis
   double maxLatticeSpeed = 0.1, marginChords = 2.5, spongeChords = 1.0, spongeStrength = 0.1;
   double plateEdgeBlend_cells = 1.0;  ///< plate outline smearing width (src/flow/MovingBodies.hpp), cells
   int sweptSpreadSteps = 16;          ///< steps the swept-node momentum is spread over

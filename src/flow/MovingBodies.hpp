@@ -119,11 +119,13 @@ class MovingBodies {
   const Kokkos::View<std::uint8_t*, Mem>& solidMask() const { return mask_; }
   std::size_t bodyCount() const { return bodies_.size(); }
 
-  /// Refill and links only in the block's planes zLo <= z < zHi (z = the block's third axis);
-  /// the other planes are another process's (their masks and plate sides are still kept).
-  void setOwnedPlanes(int zLo, int zHi) {
-    ownZ_[0] = zLo;
-    ownZ_[1] = zHi;
+  /// Refill and links only in the block's planes lo <= c < hi of axis `axis` (default z, the
+  /// block's third axis); the other planes are another process's (their masks and plate sides
+  /// are still kept).
+  void setOwnedPlanes(int lo, int hi, int axis = 2) {
+    ownAxis_ = axis;
+    own_[0] = lo;
+    own_[1] = hi;
   }
   /// Called in every prepare() on the per-body sums (kLoadValuesPerBody doubles per body,
   /// lattice units); it must replace them by their sum over the processes of the block.
@@ -132,13 +134,15 @@ class MovingBodies {
   /// (a decomposed block brings its ghost planes up to date there).
   void setAfterRefill(std::function<void(field_type&)> hook) { afterRefill_ = std::move(hook); }
   static constexpr int kLoadValuesPerBody = 16;
-  /// bandsAt widened by `margin` cells in x and y and clipped to the frame's block (z as it is,
-  /// so an empty band stays empty): the cells a decomposed block copies near the bodies, since
-  /// the refill and the bounce-back read one cell beyond the band (src/parallel/mpi/).
-  geometry::Band nearBandsAt(double t_s, const geometry::LatticeFrame& frame, int margin) const {
+  /// bandsAt widened by `margin` cells along the axes other than `cut` and clipped to the
+  /// frame's block (the cut axis as it is, so an empty band stays empty): the cells a block
+  /// decomposed along `cut` copies near the bodies, since the refill and the bounce-back read
+  /// one cell beyond the band (src/parallel/mpi/).
+  geometry::Band nearBandsAt(double t_s, const geometry::LatticeFrame& frame, int margin, int cut = 2) const {
     geometry::Band b = bandsAt(t_s, frame);
-    const int n[2] = {frame.box.nx, frame.box.ny};
-    for (int d = 0; d < 2; ++d) {
+    const int n[3] = {frame.box.nx, frame.box.ny, frame.box.nz};
+    for (int d = 0; d < 3; ++d) {
+      if (d == cut) continue;
       b.lo[d] = std::max(0, b.lo[d] - margin);
       b.hi[d] = std::min(n[d], std::max(b.lo[d], b.hi[d] + margin));
     }
@@ -265,21 +269,26 @@ class MovingBodies {
   /// A band limited to the owned planes.
   geometry::Band owned(const geometry::Band& b) const {
     geometry::Band o = b;
-    o.lo[2] = std::max(b.lo[2], ownZ_[0]);
-    o.hi[2] = std::max(o.lo[2], std::min(b.hi[2], ownZ_[1]));
+    const int a = ownAxis_;
+    o.lo[a] = std::max(b.lo[a], own_[0]);
+    o.hi[a] = std::max(o.lo[a], std::min(b.hi[a], own_[1]));
     return o;
   }
   /// Clears the uncovered flags that the refill left in the band's planes owned by other
   /// processes (their owners refill those cells).
   void clearOutsideOwned(const geometry::Band& b) {
-    const std::pair<int, int> outside[2] = {{b.lo[2], std::min(b.hi[2], ownZ_[0])}, {std::max(b.lo[2], ownZ_[1]), b.hi[2]}};
-    for (const auto& [z0, z1] : outside) {
-      if (z1 <= z0 || b.hi[0] <= b.lo[0] || b.hi[1] <= b.lo[1]) continue;
+    const int a = ownAxis_;
+    const std::pair<int, int> outside[2] = {{b.lo[a], std::min(b.hi[a], own_[0])}, {std::max(b.lo[a], own_[1]), b.hi[a]}};
+    for (const auto& [c0, c1] : outside) {
+      geometry::Band part = b;
+      part.lo[a] = c0;
+      part.hi[a] = c1;
+      if (part.empty()) continue;
       auto m = mask_;
       const kernels::Box box = frame_.box;
       Kokkos::parallel_for("wingbeat::ClearForeignUncovered",
                            Kokkos::MDRangePolicy<ExecSpace, Kokkos::Rank<3, Kokkos::Iterate::Left>>(
-                               space_, {b.lo[0], b.lo[1], z0}, {b.hi[0], b.hi[1], z1}),
+                               space_, {part.lo[0], part.lo[1], part.lo[2]}, {part.hi[0], part.hi[1], part.hi[2]}),
                            KOKKOS_LAMBDA(int i, int j, int k) {
                              const auto c = box.index(i, j, k);
                              m(c) = std::uint8_t(m(c) & ~std::uint8_t(geometry::kUncovered));
@@ -403,7 +412,8 @@ class MovingBodies {
   int lastLinkCount_ = 0;
   std::vector<double> swept_;  ///< (body, slot, 6) ring of the last swept loads
   std::int64_t sweptStep_ = 0;
-  int ownZ_[2] = {0, INT_MAX};  ///< owned planes [lo, hi) of the block's z axis
+  int own_[2] = {0, INT_MAX};  ///< owned planes [lo, hi) of the block's axis ownAxis_
+  int ownAxis_ = 2;
   std::function<void(double*, int)> reduce_;  ///< sum over processes (decomposed blocks)
   std::function<void(field_type&)> afterRefill_;  ///< ghost update of decomposed blocks
 };

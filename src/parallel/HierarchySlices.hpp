@@ -1,5 +1,6 @@
-// Implements: the z slabs of a nested hierarchy (kernels/refinement/GridHierarchy.hpp) over MPI
-// ranks, as overlapping local hierarchies. The cuts lie on level-0 plane boundaries (so on whole
+// Implements: the slabs of a nested hierarchy (kernels/refinement/GridHierarchy.hpp) along one
+// axis, y or z, over MPI ranks, as overlapping local hierarchies. The cuts lie on level-0 plane
+// boundaries (so on whole
 // parent cells of every level); rank r owns, on every level, the cells whose level-0 plane is in
 // its slab. Its local hierarchy holds those cells plus an overlap of o_l level-l planes on each
 // cut side (fewer where the level ends), whose values are copied from the neighbour that owns
@@ -17,9 +18,14 @@
 // rank is exploded from the local copy of that parent (the overlap), so every owned cell gets
 // the arithmetic of one process: the populations equal the single-process ones bit for bit.
 // nestedSlabs cuts the slabs at least o_0 planes thick with every cut inside the finest level,
-// so every rank owns cells of every level. Refused (std::invalid_argument): more ranks than
-// such cuts allow, periodic z faces, the Rohde interface, and (for slabs from elsewhere) a rank
-// whose local block misses a level or an overlap that reaches past the neighbour's own cells.
+// so every rank owns cells of every level. nestedCut picks the axis: of y and z, the one along
+// which the finest level spans more level-0 planes (room for more cuts, and for a wing whose
+// stroke plane is horizontal the smaller cut planes), the other when that one cannot be split.
+// x is never cut: it is the axis of the step kernels' rows (a level's own step is limited to its
+// owned planes by choosing rows, GridHierarchy::setStepPlanes). Refused
+// (std::invalid_argument): more ranks than such cuts allow, periodic faces on the cut axis, the
+// Rohde interface, and (for slabs from elsewhere) a rank whose local block misses a level or an
+// overlap that reaches past the neighbour's own cells.
 // Host only, no MPI. Units: cells of each level. Test: tests/src/test_HierarchySlices.cpp
 #pragma once
 #include <vector>
@@ -28,7 +34,7 @@
 
 namespace wingbeat::parallel {
 
-/// One level of one rank's local hierarchy, in global level-l active z indices.
+/// One level of one rank's local hierarchy, in global level-l active indices along the cut axis.
 struct LevelSlice {
   int lo = 0, hi = 0;        ///< the local active range [lo, hi)
   int ownLo = 0, ownHi = 0;  ///< the owned cells [ownLo, ownHi) (lo <= ownLo <= ownHi <= hi)
@@ -42,23 +48,40 @@ struct HierarchySlice {
   std::vector<LevelSlice> levels;
   Slab slab;                  ///< owned level-0 planes
   int lower = -1, upper = -1; ///< neighbour ranks (-1: none)
+  int axis = 2;               ///< the cut axis (1: y, 2: z)
+};
+
+/// The split of a hierarchy: the cut axis and one slab of level-0 planes along it per rank.
+struct NestedCut {
+  int axis = 2;
+  std::vector<Slab> slabs;
 };
 
 /// Overlap planes o_l of level l in a hierarchy whose finest level is `finest` (header).
 int overlapPlanes(int level, int finest);
 
-/// Cost of each level-0 plane: the cells of every level in it, each updated 2^l times per
-/// level-0 step (the level's block, ring included).
-std::vector<double> nestedPlaneCost(const kernels::refinement::HierarchySpec& spec);
+/// Cost of each level-0 plane normal to `axis`: the cells of every level in it, each updated
+/// 2^l times per level-0 step (the level's block, ring included).
+std::vector<double> nestedPlaneCost(const kernels::refinement::HierarchySpec& spec, int axis = 2);
 
-/// The slabs of `ranks` ranks: cost-balanced by nestedPlaneCost, each at least the level-0
-/// overlap thick, every cut inside the finest level's planes (so every rank owns cells of every
-/// level); one rank: the whole block. Throws std::invalid_argument when no split fits.
-std::vector<Slab> nestedSlabs(const kernels::refinement::HierarchySpec& spec, int ranks);
+/// The slabs of `ranks` ranks along `axis` (1 or 2): cost-balanced by nestedPlaneCost, each at
+/// least the level-0 overlap thick, every cut inside the finest level's planes (so every rank
+/// owns cells of every level); one rank: the whole block. Throws std::invalid_argument when no
+/// split fits.
+std::vector<Slab> nestedSlabs(const kernels::refinement::HierarchySpec& spec, int ranks, int axis = 2);
 
-/// Every rank's slice of `slabs` (from nestedSlabs). Throws std::invalid_argument for what
-/// cannot be split (header), naming the rank and the level.
+/// The split of `ranks` ranks along `axis`, or (axis < 0) along the axis the header says;
+/// checked by sliceHierarchy. Throws std::invalid_argument when neither axis fits, with the
+/// reason along the axis that has room for more cuts.
+NestedCut nestedCut(const kernels::refinement::HierarchySpec& spec, int ranks, int axis = -1);
+
+/// Every rank's slice of `slabs` along `axis` (from nestedSlabs). Throws std::invalid_argument
+/// for what cannot be split (header), naming the rank and the level.
 std::vector<HierarchySlice> sliceHierarchy(const kernels::refinement::HierarchySpec& spec,
-                                           const std::vector<Slab>& slabs);
+                                           const std::vector<Slab>& slabs, int axis = 2);
+inline std::vector<HierarchySlice> sliceHierarchy(const kernels::refinement::HierarchySpec& spec,
+                                                  const NestedCut& cut) {
+  return sliceHierarchy(spec, cut.slabs, cut.axis);
+}
 
 }  // namespace wingbeat::parallel

@@ -37,7 +37,7 @@ std::vector<Slab> costBalancedSlabs(const std::vector<double>& planeCost, int ra
   if (ranks > most)
     throw std::invalid_argument(fmt::format(
         "{} ranks: the cuts must lie in planes {} .. {} (inside the finest level) and leave at least {} planes to "
-        "each rank, so at most {} ranks; run with fewer ranks (mpirun -np {}) or a deeper finest level",
+        "each rank, so at most {} ranks; run with fewer ranks (mpirun -np {}) or a finest level over more planes",
         ranks, std::max(limits.firstCut, m), std::min(limits.lastCut, n - m), m, most, most));
   std::vector<double> prefix(n + 1, 0.0);  // prefix[i] = cost of planes 0 .. i-1
   for (int i = 0; i < n; ++i) {

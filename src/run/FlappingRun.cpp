@@ -336,9 +336,10 @@ PlateTreatment plateTreatment(const FlappingCase& c) { return {c.plateEdgeBlend_
 
 #if defined(WINGBEAT_HAVE_MPI)
 /// The rank's divergence scan, combined over the ranks: the hit of the lowest rank that has one,
-/// on every rank; zOffset(level) moves its cell index to the whole block's planes. Collective.
+/// on every rank; offset(level) moves its cell index along the cut axis `axis` to the whole
+/// block's planes. Collective.
 template <class Offset>
-std::optional<DivergenceHit> agreedHit(std::optional<DivergenceHit> hit, const Offset& zOffset) {
+std::optional<DivergenceHit> agreedHit(std::optional<DivergenceHit> hit, int axis, const Offset& offset) {
   struct {
     double found;
     int rank;
@@ -346,7 +347,7 @@ std::optional<DivergenceHit> agreedHit(std::optional<DivergenceHit> hit, const O
   MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, MPI_COMM_WORLD);
   if (out.found == 0) return std::nullopt;
   DivergenceHit h = hit ? *hit : DivergenceHit{};
-  if (hit) h.cell[2] += zOffset(h.level);
+  if (hit) h.cell[axis] += offset(h.level);
   MPI_Bcast(&h, int(sizeof h), MPI_BYTE, out.rank, MPI_COMM_WORLD);
   return h;
 }
@@ -366,7 +367,7 @@ void setupSlabs(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotWri
   f.divergence = [b, o = g.rotationPoint_m, tau = g.units.tau(), lim = c.maxLatticeSpeed] {
     auto& flow = b->flow();
     flow.refreshGhosts();  // the ghosts hold a wrapped update until the next exchange
-    return agreedHit(scanUniformLattice<TT>(flow.lattice(), flow.frame(), o, tau, lim),
+    return agreedHit(scanUniformLattice<TT>(flow.lattice(), flow.frame(), o, tau, lim), 2,
                      [z = flow.placement().offset()](int) { return z; });
   };
   if (vtk)
@@ -405,21 +406,23 @@ void setupUniform(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnapshotW
     };
 }
 
-/// Several ranks: the z slabs of the uniform grid or of level 0 of the nested grids (planes and
-/// shares of the cost), in the grid's JSON and on the terminal.
+/// Several ranks: the z slabs of the uniform grid or the slabs of level 0 of the nested grids
+/// along their cut axis (planes and shares of the cost), in the grid's JSON and on the terminal.
 void addSlabs(const FlappingCase& c, const Plan& p, nlohmann::json& grid, bool quiet) {
   if (parallel::worldSize() == 1) return;
-  std::vector<parallel::Slab> slabs;
+  parallel::NestedCut cut;
   if (p.uniform) {
     const auto& b = p.uniform->frame.box;
-    slabs = parallel::costBalancedSlabs(parallel::uniformPlaneCost(b.nz, b.nx, b.ny), parallel::worldSize(),
-                                        slabGranule(c));
+    cut.slabs = parallel::costBalancedSlabs(parallel::uniformPlaneCost(b.nz, b.nx, b.ny), parallel::worldSize(),
+                                            slabGranule(c));
   } else {
-    slabs = parallel::nestedSlabs(p.nested->spec, parallel::worldSize());
+    cut = parallel::nestedCut(p.nested->spec, parallel::worldSize(), nestedCutAxis(c));
   }
+  const char axis = "xyz"[cut.axis];
   grid["ranks"] = parallel::worldSize();
-  for (const auto& s : slabs) grid["slab_planes"].push_back(s.planes);
-  if (!quiet) fmt::print("{} ranks, z slabs:\n{}", parallel::worldSize(), parallel::describeSlabs(slabs));
+  grid["slab_axis"] = std::string(1, axis);
+  for (const auto& s : cut.slabs) grid["slab_planes"].push_back(s.planes);
+  if (!quiet) fmt::print("{} ranks, {} slabs:\n{}", parallel::worldSize(), axis, parallel::describeSlabs(cut.slabs));
 }
 
 Flow buildUniformFlow(const FlappingCase& c, Plan& p, output::FlowSnapshotWriter* vtk, bool quiet) {
@@ -463,7 +466,7 @@ void addNestedLevels(const H& local, const kernels::refinement::HierarchySpec& w
 }
 
 #if defined(WINGBEAT_HAVE_MPI)
-/// Nested grids split into z slabs of every level over the ranks
+/// Nested grids split into y or z slabs of every level over the ranks
 /// (src/parallel/mpi/SlabHierarchyFlow.hpp); a flow snapshot is written in pieces, one per rank
 /// and level.
 template <class TT>
@@ -472,13 +475,13 @@ void setupNestedSlabs(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnaps
   const auto& g = *p.nested;
   auto b = std::make_shared<LbmWingBackend<TT, FlowT>>(p.planform, g.rotationPoint_m, [&](BodySpec wing) {
     return std::make_unique<FlowT>(MPI_COMM_WORLD, g.spec, g.origin0_m, g.dx0_m, g.dt0_s, c.density_kgm3,
-                                   std::vector<BodySpec>{wing}, plateTreatment(c));
+                                   std::vector<BodySpec>{wing}, plateTreatment(c), nestedCutAxis(c));
   });
   bindLbmBackend(f, b);
   f.divergence = [b, dx0 = g.dx0_m, o = g.rotationPoint_m, lim = c.maxLatticeSpeed] {
     auto& flow = b->flow();
-    return agreedHit(scanHierarchy<TT>(flow.hierarchy(), flow.localOrigin0_m(), dx0, o, lim),
-                     [&flow](int l) { return flow.blockOffsetZ(l); });
+    return agreedHit(scanHierarchy<TT>(flow.hierarchy(), flow.localOrigin0_m(), dx0, o, lim), flow.cutAxis(),
+                     [&flow](int l) { return flow.blockOffset(l); });
   };
   if (vtk) {
     f.snapshot = [b, frame0 = levelZeroFrame(g), vtk, &p, rp = g.rotationPoint_m, rho = c.density_kgm3](

@@ -14,6 +14,10 @@ int slabGranule(const FlappingCase& c) {
   return snapshots ? c.vtkStride : 1;
 }
 
+int nestedCutAxis(const FlappingCase& c) {
+  return c.cutAxis == CutAxis::Y ? 1 : c.cutAxis == CutAxis::Z ? 2 : -1;
+}
+
 namespace {
 
 /// Nested grids on several ranks: the hierarchy must split (src/parallel/HierarchySlices.hpp),
@@ -27,7 +31,7 @@ void refuseNestedSplit(const FlappingCase& c, const kernels::refinement::Hierarc
                        "(it is {}); set output.vtk_stride = 1, or output.vtk_every_periods = 0, or run on one rank",
                        c.vtkStride));
   try {
-    (void)parallel::sliceHierarchy(spec, parallel::nestedSlabs(spec, ranks));
+    (void)parallel::nestedCut(spec, ranks, nestedCutAxis(c));
   } catch (const std::invalid_argument& e) {
     refuse(fmt::format("the nested grids cannot be split: {}", e.what()));
   }

@@ -1,7 +1,8 @@
 // Implements: what a flapping run (src/run/FlappingRun.cpp) does differently when an MPI
 // launcher starts it on several ranks (src/parallel/Ranks.hpp). The uniform grid is split into
-// z slabs (src/parallel/mpi/SlabBodyFlow.hpp), nested grids into z slabs of every level with
-// overlaps (src/parallel/mpi/SlabHierarchyFlow.hpp); every rank marches the same coupled steps.
+// z slabs (src/parallel/mpi/SlabBodyFlow.hpp), nested grids into y or z slabs of every level
+// with overlaps (src/parallel/mpi/SlabHierarchyFlow.hpp, lbm.cut_axis); every rank marches the
+// same coupled steps.
 //  - Refused before anything is written: the quasi-steady backend, wall-clock checkpoints
 //    (ranks would checkpoint at different steps), more ranks than z planes (or than groups of
 //    output.vtk_stride planes when flow snapshots are written), nested grids that the ranks
@@ -26,6 +27,10 @@ namespace wingbeat {
 /// The slabs' cut granule: output.vtk_stride when the case writes flow snapshots, so each
 /// output cell lies on one rank (src/parallel/SlabPiece.hpp); else 1.
 int slabGranule(const FlappingCase& c);
+
+/// The slab axis of nested grids that lbm.cut_axis asks for: 1 (y), 2 (z), -1 (auto,
+/// parallel::nestedCut chooses).
+int nestedCutAxis(const FlappingCase& c);
 
 /// Throws CaseError for what a run on `ranks` ranks cannot do (nothing with one rank).
 /// zPlanes: planes of the uniform grid along z (0: no uniform grid); nested: the hierarchy of

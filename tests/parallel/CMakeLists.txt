@@ -31,14 +31,17 @@ wingbeat_mpi_test(mpi.TaylorGreenTwoRanksBitIdentical 2 ${_tg} --nz 9)
 wingbeat_mpi_test(mpi.TaylorGreenThreeRanksUnevenBitIdentical 3 ${_tg} --nz 8)
 wingbeat_mpi_test(mpi.TaylorGreenThinSlabsBitIdentical 3 ${_tg} --nz 4 --precision double --collision bgk)
 wingbeat_mpi_test(mpi.TooManyRanksRefused 3 taylor-green --nx 8 --ny 8 --nz 2)
-# Nested grids in z slabs with overlaps (src/parallel/mpi/SlabHierarchyFlow.hpp): every owned
+# Nested grids in slabs with overlaps (src/parallel/mpi/SlabHierarchyFlow.hpp): every owned
 # population of every level bit-identical to the whole hierarchy on one process, the
-# interfaces crossing the cuts (src/parallel/mpi/MpiNestedCheck.hpp); 3 levels on 2 ranks
-# (12 + 12 level-0 planes), 3 levels on 3 ranks (10 + 4 + 10: the middle slab as thin as the
-# level-0 overlap allows), 2 levels on 3 ranks in double.
+# interfaces crossing the cuts (src/parallel/mpi/MpiNestedCheck.hpp); z slabs: 3 levels on 2
+# ranks (12 + 12 level-0 planes), 3 levels on 3 ranks (10 + 4 + 10: the middle slab as thin as
+# the level-0 overlap allows), 2 levels on 3 ranks in double; y slabs (the box turned): 3
+# levels on 3 ranks (10 + 4 + 10), 2 levels on 3 ranks in double.
 wingbeat_mpi_test(mpi.NestedTwoRanksBitIdentical 2 nested --levels 3 --steps 3)
 wingbeat_mpi_test(mpi.NestedThreeRanksThinSlabBitIdentical 3 nested --levels 3 --steps 3)
 wingbeat_mpi_test(mpi.NestedThreeRanksTwoLevelsDoubleBitIdentical 3 nested --levels 2 --steps 3 --precision double)
+wingbeat_mpi_test(mpi.NestedYSlabsThreeRanksBitIdentical 3 nested --levels 3 --steps 3 --axis y)
+wingbeat_mpi_test(mpi.NestedYSlabsTwoLevelsDoubleBitIdentical 3 nested --levels 2 --steps 3 --axis y --precision double)
 set_tests_properties(mpi.TooManyRanksRefused PROPERTIES PASS_REGULAR_EXPRESSION "error: 3 ranks for a block of 2 planes.*at most 2 ranks")
 
 # `mpirun -np N wingbeat run` (src/parallel/mpi/SlabBodyFlow.hpp, src/run/RankedRun.hpp): the
@@ -47,13 +50,15 @@ set_tests_properties(mpi.TooManyRanksRefused PROPERTIES PASS_REGULAR_EXPRESSION 
 # from its per-rank checkpoints; both write flow snapshots in one piece per rank (stride 1 on 2
 # ranks; stride 2 on 3 ranks, the slabs cut on whole output cells: 4 + 2 + 4 planes), compared
 # with the single-process snapshots (compare_ranks.py states the criteria). The two-level
-# variant tiny_nested.toml on 2 ranks (and continued from its checkpoints) and on 3 ranks
-# (9 + 4 + 9 level-0 planes): the wing and the finer level cross the cuts; snapshots at stride
-# 1, one piece per rank and level, blanking included. nested_three_levels.toml (3 levels) on 3
-# ranks: the wing stays on the middle rank (16 + 4 + 16 planes), the others find almost no
-# links but take part in every exchange. On 4 ranks the cuts, which must lie inside
-# the finest level (level-0 planes 8 .. 14) 4 planes apart (the level-0 overlap), do not fit:
-# refused with exit 2 before anything is written.
+# variant tiny_nested.toml (cut along y, lbm.cut_axis = "auto": its finest level is longer
+# along y) on 2 ranks (and continued from its checkpoints), on 4 ranks (more than z cuts would
+# allow), and along z on 3 ranks (9 + 4 + 9 level-0 planes): the wing and the finer level cross
+# the cuts; snapshots at stride 1, one piece per rank and level, blanking included.
+# nested_three_levels.toml (3 levels) on 3 ranks in y slabs (21 + 6 + 21 planes): the wing
+# stays on the middle rank, the others find no links but take part in every exchange. On 7
+# ranks tiny_nested's y cuts, which must lie inside the finest level (level-0 planes 8 .. 26)
+# 4 planes apart (the level-0 overlap), do not fit: refused with exit 2 before anything is
+# written.
 function(wingbeat_mpi_run_test name np case)
   add_test(NAME ${name}
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/compare_ranks.py $<TARGET_FILE:wingbeat>
@@ -66,7 +71,8 @@ string(REPLACE ";" " " _wb_mpi_flags_text "${_wb_mpi_flags}")
 wingbeat_mpi_run_test(mpi.FlappingTwoRanksMatchOneProcessAndRestart 2 tiny_flapping.toml --restart --vtk-stride 1)
 wingbeat_mpi_run_test(mpi.FlappingThreeRanksUnevenMatchOneProcess 3 tiny_flapping.toml --vtk-stride 2)
 wingbeat_mpi_run_test(mpi.FlappingNestedTwoRanksMatchOneProcessAndRestart 2 tiny_nested.toml --restart --vtk-stride 1)
-wingbeat_mpi_run_test(mpi.FlappingNestedThreeRanksMatchOneProcess 3 tiny_nested.toml --vtk-stride 1)
+wingbeat_mpi_run_test(mpi.FlappingNestedFourRanksYSlabsMatchOneProcess 4 tiny_nested.toml --vtk-stride 1 --cut-axis y)
+wingbeat_mpi_run_test(mpi.FlappingNestedThreeRanksZSlabsMatchOneProcess 3 tiny_nested.toml --vtk-stride 1 --cut-axis z)
 wingbeat_mpi_run_test(mpi.FlappingNestedWingOnOneRankOfThree 3 nested_three_levels.toml --vtk-stride 1)
 
 # `wingbeat bench --scaling --ranks 1,2` (src/bench/ScalingBench.hpp): the tiny case on 1 and 2
@@ -80,8 +86,8 @@ set_tests_properties(mpi.BenchScalingRanksByThreads PROPERTIES LABELS mpi TIMEOU
                      ENVIRONMENT "OMP_PROC_BIND=false;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 
 add_test(NAME mpi.NestedTooManyRanksRefused
-         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 ${_wb_mpi_flags} $<TARGET_FILE:wingbeat> --threads 1
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 7 ${_wb_mpi_flags} $<TARGET_FILE:wingbeat> --threads 1
                  run ${CMAKE_CURRENT_SOURCE_DIR}/tiny_nested.toml --out ${CMAKE_CURRENT_BINARY_DIR}/nested_refused)
 set_tests_properties(mpi.NestedTooManyRanksRefused PROPERTIES LABELS mpi TIMEOUT 60
-                     PASS_REGULAR_EXPRESSION "4 ranks: the nested grids cannot be split: .*inside the finest level.*at least 4 planes to each rank, so at most 3 ranks"
+                     PASS_REGULAR_EXPRESSION "7 ranks: the nested grids cannot be split: cut along y: .*inside the finest level.*at least 4 planes to each rank, so at most 6 ranks"
                      ENVIRONMENT "OMP_NUM_THREADS=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")

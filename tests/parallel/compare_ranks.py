@@ -2,10 +2,14 @@
 """Runs a flapping case on one process and on N MPI ranks and compares them (ctest label mpi).
 
     compare_ranks.py WINGBEAT MPIEXEC "MPIFLAGS" N CASE WORKDIR [--restart] [--vtk-stride S]
+                     [--cut-axis y|z]
+
+--cut-axis A runs a copy of the case with lbm.cut_axis = A (nested grids: the slab axis).
 
 Pass criteria (exit 0), else exit 1 with the reason:
   - both runs finish; summary.json of the ranked run says `ranks` = N and every rank ended
-    with the same pitch angle (ranks_theta_spread_rad = 0);
+    with the same pitch angle (ranks_theta_spread_rad = 0); with --cut-axis, its grid was cut
+    along that axis (grid.slab_axis);
   - every timeseries.csv column of the ranked run equals the single-process one to round-off:
     max |a - b| <= 1e-9 x (max |a| of the column) + 1e-300 (the ranks add the load sums in
     another order; double precision);
@@ -37,15 +41,25 @@ def columns(path):
     return {h: [float(r[i]) for r in body] for i, h in enumerate(head)}
 
 
-def with_snapshots(case, work, stride):
-    """A copy of the case that writes flow snapshots every half period."""
+def with_lines(case, work, table, lines, name):
+    """A copy of the case with `lines` added at the top of its [table]."""
     text = open(case).read()
-    if "\n[output]\n" not in text:
-        sys.exit(f"FAIL: {case} has no [output] table to add the snapshots to")
-    text = text.replace("\n[output]\n", f"\n[output]\nvtk_every_periods = 0.5\nvtk_stride = {stride}\n")
-    path = os.path.join(work, "case_vtk.toml")
+    if f"\n[{table}]\n" not in text:
+        sys.exit(f"FAIL: {case} has no [{table}] table to add {lines!r} to")
+    text = text.replace(f"\n[{table}]\n", f"\n[{table}]\n{lines}")
+    path = os.path.join(work, name)
     open(path, "w").write(text)
     return path
+
+
+def with_snapshots(case, work, stride):
+    """A copy of the case that writes flow snapshots every half period."""
+    return with_lines(case, work, "output", f"vtk_every_periods = 0.5\nvtk_stride = {stride}\n", "case_vtk.toml")
+
+
+def with_cut_axis(case, work, axis):
+    """A copy of the case whose nested grids are cut along `axis`."""
+    return with_lines(case, work, "lbm", f'cut_axis = "{axis}"\n', "case_axis.toml")
 
 
 def levels(path):
@@ -122,8 +136,11 @@ def main():
     extra = sys.argv[7:]
     restart = "--restart" in extra
     stride = int(extra[extra.index("--vtk-stride") + 1]) if "--vtk-stride" in extra else 0
+    axis = extra[extra.index("--cut-axis") + 1] if "--cut-axis" in extra else None
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
+    if axis:
+        case = with_cut_axis(case, work, axis)
     if stride:
         case = with_snapshots(case, work, stride)
     one, many = os.path.join(work, "one"), os.path.join(work, "many")
@@ -134,6 +151,8 @@ def main():
     if s.get("status") != "finished" or s.get("ranks") != int(n) or s.get("ranks_theta_spread_rad") != 0:
         sys.exit(f"FAIL: summary of {n} ranks: status {s.get('status')}, ranks {s.get('ranks')}, "
                  f"theta spread {s.get('ranks_theta_spread_rad')}")
+    if axis and s["grid"].get("slab_axis") != axis:
+        sys.exit(f"FAIL: the grid was cut along {s['grid'].get('slab_axis')}, not {axis}")
     a, b = columns(os.path.join(one, "timeseries.csv")), columns(os.path.join(many, "timeseries.csv"))
     if list(a) != list(b) or len(a["t_s"]) != len(b["t_s"]):
         sys.exit("FAIL: the time series differ in shape")
@@ -145,7 +164,8 @@ def main():
         if err > TOL:
             sys.exit(f"FAIL: column {k}: max difference {err:.3e} of its scale > {TOL:g}")
     print(f"{n} ranks vs one process: {len(a)} columns x {len(a['t_s'])} rows, "
-          f"largest difference {worst:.3e} of a column's scale (tolerance {TOL:g}); slabs {s['grid'].get('slab_planes')}")
+          f"largest difference {worst:.3e} of a column's scale (tolerance {TOL:g}); {s['grid'].get('slab_axis')} slabs "
+          f"{s['grid'].get('slab_planes')}")
     if stride:
         compare_snapshots(one, many, int(n))
     if restart:

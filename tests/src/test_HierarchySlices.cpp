@@ -7,7 +7,10 @@
 // thick, where a plain cost balance would cut thinner ones, with every cut inside the finest
 // level (every rank owns cells of every level); one rank gets the whole spec;
 // periodic z faces, the Rohde interface, a slab thinner than the level-0 overlap and a rank
-// without a finer level are refused with the reason named. The bit-for-bit check of the split itself runs under mpirun
+// without a finer level are refused with the reason named; y slabs of the box turned (y and z
+// swapped) are its z slabs, with the y faces periodic at the cuts; nestedCut takes the axis
+// along which the finest level spans more level-0 planes, the other where that one cannot be
+// split, and names the first axis's reason when neither can; x is never cut. The bit-for-bit check of the split itself runs under mpirun
 // (wingbeat_mpi nested, tests/parallel).
 #include <gtest/gtest.h>
 #include <algorithm>
@@ -23,11 +26,13 @@ using kernels::refinement::HierarchySpec;
 
 namespace {
 
-/// Three levels in a walled 12 x 12 x nz box, each finer level 4 parent cells inside on z.
-HierarchySpec threeLevels(int nz = 24) {
+/// Three levels in a walled 12 x ny x nz box, each finer level 4 parent cells inside on z,
+/// 3 on x and y.
+HierarchySpec threeLevels(int nz = 24, int ny = 12) {
   HierarchySpec s;
   s.levels.resize(3);
-  s.levels[0].n[0] = s.levels[0].n[1] = 12;
+  s.levels[0].n[0] = 12;
+  s.levels[0].n[1] = ny;
   s.levels[0].n[2] = nz;
   for (int l = 1; l < 3; ++l) {
     const auto& p = s.levels[l - 1];
@@ -38,6 +43,15 @@ HierarchySpec threeLevels(int nz = 24) {
   }
   for (auto& k : s.faces.kind) k = kernels::FaceKind::Wall;
   s.tau0 = 0.8;
+  return s;
+}
+
+/// The same box turned: y and z swapped.
+HierarchySpec turned(HierarchySpec s) {
+  for (auto& b : s.levels) {
+    std::swap(b.n[1], b.n[2]);
+    std::swap(b.origin[1], b.origin[2]);
+  }
   return s;
 }
 
@@ -185,4 +199,61 @@ TEST(HierarchySlices, WhatCannotBeSplitIsRefusedWithTheReason) {
   // no part of them, even with its overlap
   const std::string none = refusal(spec, {{0, 1}, {1, 23}});
   EXPECT_NE(none.find("rank 0"), std::string::npos) << none;
+}
+
+TEST(HierarchySlices, YSlabsOfTheTurnedBoxAreItsZSlabs) {
+  const auto spec = threeLevels(), side = turned(spec);
+  for (int ranks : {2, 3}) {
+    EXPECT_EQ(nestedPlaneCost(side, 1), nestedPlaneCost(spec, 2));
+    const auto z = sliceHierarchy(spec, nestedSlabs(spec, ranks, 2), 2);
+    const auto y = sliceHierarchy(side, nestedSlabs(side, ranks, 1), 1);
+    ASSERT_EQ(y.size(), z.size());
+    for (int r = 0; r < ranks; ++r) {
+      EXPECT_EQ(y[r].axis, 1);
+      EXPECT_EQ(y[r].slab.first, z[r].slab.first);
+      EXPECT_EQ(y[r].slab.planes, z[r].slab.planes);
+      EXPECT_EQ(y[r].spec.faces.kind[2] == kernels::FaceKind::Periodic, r > 0);
+      EXPECT_EQ(y[r].spec.faces.kind[3] == kernels::FaceKind::Periodic, r + 1 < ranks);
+      EXPECT_NE(y[r].spec.faces.kind[4], kernels::FaceKind::Periodic);
+      for (int l = 0; l < 3; ++l) {
+        const auto &a = y[r].levels[l], &b = z[r].levels[l];
+        EXPECT_EQ(a.lo, b.lo);
+        EXPECT_EQ(a.hi, b.hi);
+        EXPECT_EQ(a.ownLo, b.ownLo);
+        EXPECT_EQ(a.ownHi, b.ownHi);
+        EXPECT_EQ(a.toLower, b.toLower);
+        EXPECT_EQ(a.toUpper, b.toUpper);
+        EXPECT_EQ(y[r].spec.levels[l].n[1], z[r].spec.levels[l].n[2]);
+        EXPECT_EQ(y[r].spec.levels[l].origin[1], z[r].spec.levels[l].origin[2]);
+        EXPECT_EQ(y[r].spec.levels[l].n[2], spec.levels[l].n[1]);
+      }
+    }
+  }
+}
+
+TEST(HierarchySlices, TheCutGoesAlongTheLongerFinestLevel) {
+  // finest level: 48 cells in 12 level-0 planes along z, 12 cells in 4 planes along y
+  EXPECT_EQ(nestedCut(threeLevels(), 2).axis, 2);
+  EXPECT_EQ(nestedCut(turned(threeLevels()), 2).axis, 1);
+  // 12 x 24 x 24: the finest level spans 15 level-0 planes along y, 12 along z
+  auto wide = threeLevels(24, 24);
+  const auto cut = nestedCut(wide, 3);
+  EXPECT_EQ(cut.axis, 1);
+  EXPECT_EQ(int(cut.slabs.size()), 3);
+  EXPECT_EQ(nestedCut(wide, 3, 2).axis, 2);  // asked for
+  // periodic y faces: y cannot be cut, z can
+  wide.faces.kind[2] = wide.faces.kind[3] = kernels::FaceKind::Periodic;
+  EXPECT_EQ(nestedCut(wide, 3).axis, 2);
+  EXPECT_THROW((void)nestedCut(wide, 3, 1), std::invalid_argument);
+  EXPECT_THROW((void)nestedCut(wide, 3, 0), std::invalid_argument);  // x: the rows' axis
+  // neither on 3 ranks: the reason along z, which has room for more cuts (2 ranks fit along y)
+  auto periodic = threeLevels();
+  periodic.faces.kind[4] = periodic.faces.kind[5] = kernels::FaceKind::Periodic;
+  EXPECT_EQ(nestedCut(periodic, 2).axis, 1);
+  try {
+    (void)nestedCut(periodic, 3);
+    ADD_FAILURE() << "periodic z faces, and 3 slabs along y with cuts 4 planes apart in planes 5 .. 7";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("periodic z faces"), std::string::npos) << e.what();
+  }
 }

@@ -1,17 +1,25 @@
 // Implements: moving bodies on the finest level of a nested hierarchy (src/flow/NestedBodyFlow.hpp)
-// decomposed into z slabs over the ranks of an MPI communicator. Each rank advances its local
-// hierarchy, its own cells plus overlap planes on every level (src/parallel/HierarchySlices.hpp
-// says how wide and why), with the single-process kernels, and copies every level's overlap from
-// the neighbours that own it, all 27 populations (so a level's own step updates only the owned
-// planes: whatever it computed in the overlap would be overwritten; GridHierarchy::setStepPlanes):
-//   - whole planes after every own step of the level, and the covered rectangle (the cells a
+// decomposed into slabs along y or z over the ranks of an MPI communicator. Each rank advances
+// its local hierarchy, its own cells plus overlap planes on every level
+// (src/parallel/HierarchySlices.hpp says how wide and why), with the single-process kernels, and
+// copies every level's overlap from the neighbours that own it, all 27 populations (so a level's
+// own step updates only the owned planes: whatever it computed in the overlap would be
+// overwritten; GridHierarchy::setStepPlanes):
+//   - whole planes after every own step of the level, overlapped with it: the step updates the
+//     planes the neighbours keep first, their copy is posted (MPI_Isend / MPI_Irecv), the step
+//     updates the other owned planes, then the copy is waited for and unpacked;
+//     and the covered rectangle (the cells a
 //     restriction writes) after every restriction into it (GridHierarchy::afterLevelUpdate), so
 //     the explosion reads the neighbour's coarse parents and the restriction its fine children
 //     as one process would;
 //   - on the finest level also between the bodies' refill and their bounce-back values
-//     (MovingBodies::setAfterRefill), the rectangle of the bodies' bands at t_n + 2 cells in x
-//     and y (the refill changes nothing else): the refill and the links are computed on the
-//     owned planes only (MovingBodies::setOwnedPlanes), masks on every local plane.
+//     (MovingBodies::setAfterRefill), the rectangle of the bodies' bands at t_n + 2 cells along
+//     the two uncut axes (the refill changes nothing else): the refill and the links are
+//     computed on the owned planes only (MovingBodies::setOwnedPlanes), masks on every local
+//     plane.
+// Each copy is one box of the local block per neighbour and direction of transfer (the overlap
+// planes along the cut axis times the rectangle across it), packed and unpacked by device
+// kernels (kernels/parallel/HaloPack.hpp, copyBox).
 // The link and refill sums go through one MPI_Allreduce per finest step, so every rank holds
 // the whole body's loads and integrates the same pitch ODE from them (src/run/FlappingRun.cpp
 // checks theta across ranks at the end). Without bodies the owned populations are the
@@ -22,7 +30,8 @@
 // own planes and its overlap (stride 1: an output cell is one node, so no cut splits one). One
 // rank: the local hierarchy is the whole one and nothing is exchanged (the same bits as
 // NestedBodyFlow).
-// Halo values per refresh of level l: 27 x (its rectangle) x (overlap planes on both sides).
+// Halo values per refresh of level l: 27 x (its rectangle across the cut axis) x (overlap planes
+// on both sides).
 // Units: SI at the interface, lattice inside. Test: tests/parallel (ctest label mpi).
 #pragma once
 #include <mpi.h>
@@ -53,32 +62,39 @@ class SlabHierarchyFlow {
   using Buffer = Kokkos::View<T*, Mem>;
 
   /// `spec` and origin0_m describe the whole hierarchy (as for NestedBodyFlow); the slabs are
-  /// cost-balanced over the ranks of `comm`. Throws std::invalid_argument (HierarchySlices.hpp)
-  /// for a hierarchy these ranks cannot split, and when a body is not inside the finest level.
+  /// cost-balanced over the ranks of `comm`, along `cutAxis` (1: y, 2: z; < 0: nestedCut's
+  /// choice). Throws std::invalid_argument (HierarchySlices.hpp) for a hierarchy these ranks
+  /// cannot split, and when a body is not inside the finest level.
   SlabHierarchyFlow(MPI_Comm comm, const kernels::refinement::HierarchySpec& spec, const Eigen::Vector3d& origin0_m,
                     double dx0_m, double dt0_s, double rho0_kgm3, std::vector<BodySpec> bodies,
-                    const PlateTreatment& plates = {})
+                    const PlateTreatment& plates = {}, int cutAxis = -1)
       : comm_(comm), global_(spec), wholeFinest_(Local::finestFrameOf(spec, origin0_m, dx0_m, dt0_s)),
-        slice_(sliceOf(comm, spec)), origin0_(localOrigin(origin0_m, dx0_m, slice_)),
+        slice_(sliceOf(comm, spec, cutAxis)), origin0_(localOrigin(origin0_m, dx0_m, slice_)),
         local_(slice_.spec, origin0_, dx0_m, dt0_s, rho0_kgm3,
                Local::inside(spec, origin0_m, dx0_m, dt0_s, std::move(bodies)), plates, false),
         exchange_(comm, slice_.lower < 0 ? MPI_PROC_NULL : slice_.lower,
                   slice_.upper < 0 ? MPI_PROC_NULL : slice_.upper) {
     auto& h = local_.hierarchy();
-    const int L = h.finest();
+    const int L = h.finest(), a = slice_.axis;
     if (spec.sponge.cells > 0)
       h.setSpongeProfile(spongeOfPlanes<T, Mem>(levelZeroBox(spec), spec.faces, spec.sponge, slice_.levels[0].lo,
-                                                slice_.levels[0].hi - slice_.levels[0].lo));
+                                                slice_.levels[0].hi - slice_.levels[0].lo, a));
     auto& bodiesOfBlock = local_.bodies();
     const auto own = ownedBlockPlanes(L);
-    bodiesOfBlock.setOwnedPlanes(own.first, own.second);
+    bodiesOfBlock.setOwnedPlanes(own.first, own.second, a);
     if (!decomposed()) return;
     for (int l = 0; l <= L; ++l) {
       allocate(l);
       const auto planes = ownedBlockPlanes(l);  // the overlap is copied after every step
-      h.setStepPlanes(l, planes.first, planes.second);
+      h.setStepPlanes(l, a, planes.first, planes.second, sentBlockPlanes(l));
     }
-    h.afterLevelUpdate = [this](int l, bool restriction) { refresh(l, restriction ? covered(l) : whole(l)); };
+    // after an own step: the sent planes first, their copy in flight while the rest is stepped
+    h.afterFirstRows = [this](int l, const auto& state) { beginRefresh(l, whole(l), state); };
+    h.afterLevelUpdate = [this](int l, bool restriction) {
+      if (restriction) refresh(l, covered(l));
+      else if (inFlight_ == l) finishRefresh(l, whole(l));
+      else refresh(l, whole(l));  // (a whole-block step: no split, e.g. a device back-end)
+    };
     bodiesOfBlock.setAfterRefill([this, L](auto&) { refresh(L, nearBodies()); });
     bodiesOfBlock.setLoadReduction([c = comm_](double* v, int n) {
       if (MPI_Allreduce(MPI_IN_PLACE, v, n, MPI_DOUBLE, MPI_SUM, c) != MPI_SUCCESS)
@@ -96,25 +112,29 @@ class SlabHierarchyFlow {
   bool levelsAligned() const { return local_.levelsAligned(); }
   /// Level-0 position of this rank's level-0 cell (0, 0, 0), SI.
   Eigen::Vector3d localOrigin0_m() const { return origin0_; }
-  /// The z offset of this rank's block indices of level l in the whole level's block indices.
-  int blockOffsetZ(int l) const { return slice_.levels[std::size_t(l)].lo; }
-  /// The planes of level l's local block that this rank owns, [first, second) in local block z:
-  /// its cells' planes, and the ghost ring's where the level ends on this rank (empty when the
-  /// rank owns no cell of the level).
+  /// The cut axis (1: y, 2: z).
+  int cutAxis() const { return slice_.axis; }
+  /// The offset along the cut axis of this rank's block indices of level l in the whole level's
+  /// block indices (the other two are the same).
+  int blockOffset(int l) const { return slice_.levels[std::size_t(l)].lo; }
+  /// The planes of level l's local block that this rank owns, [first, second) in local block
+  /// indices along the cut axis: its cells' planes, and the ghost ring's where the level ends
+  /// on this rank (empty when the rank owns no cell of the level).
   std::pair<int, int> ownedBlockPlanes(int l) const {
     const auto& h = local_.hierarchy();
     const auto& s = slice_.levels[std::size_t(l)];
     if (s.ownHi <= s.ownLo) return {0, 0};
-    const int n = global_.levels[std::size_t(l)].n[2], pad = h.pad(l);
-    return {s.ownLo == 0 ? 0 : pad + s.ownLo - s.lo, s.ownHi == n ? h.block(l).nz : pad + s.ownHi - s.lo};
+    const int n = global_.levels[std::size_t(l)].n[slice_.axis], pad = h.pad(l);
+    return {s.ownLo == 0 ? 0 : pad + s.ownLo - s.lo, s.ownHi == n ? extent(h.block(l), slice_.axis) : pad + s.ownHi - s.lo};
   }
   /// Initialises every level from field(pos, rho, u, grad) as GridHierarchy::initialise, pos in
   /// the whole hierarchy's level-0 cell units (collective).
   template <class F>
   void initialise(F&& field) {
-    const double dz = slice_.levels[0].lo;
+    const double shift = slice_.levels[0].lo;
     local_.hierarchy().initialise([&](const double* pos, double& rho, double* u, double* g) {
-      const double p[3] = {pos[0], pos[1], pos[2] + dz};
+      double p[3] = {pos[0], pos[1], pos[2]};
+      p[slice_.axis] += shift;
       field(p, rho, u, g);
     });
   }
@@ -128,7 +148,7 @@ class SlabHierarchyFlow {
     std::vector<output::ImageLevel> out;
     for (const auto& s : output::planSampling(levelGeometries(global_, frame0), sampling)) {
       const auto& v = slice_.levels[std::size_t(s.level)];
-      const auto piece = slabPiece(s, Slab{v.ownLo, v.ownHi - v.ownLo}, v.lo);
+      const auto piece = slabPiece(s, Slab{v.ownLo, v.ownHi - v.ownLo}, v.lo, slice_.axis);
       out.push_back(levelFlowFields(local_.hierarchy(), s.level, piece, frame0, rho0_kgm3));
     }
     return out;
@@ -152,55 +172,68 @@ class SlabHierarchyFlow {
   static kernels::Box levelZeroBox(const kernels::refinement::HierarchySpec& s) {
     return {s.levels[0].n[0], s.levels[0].n[1], s.levels[0].n[2]};
   }
+  static int extent(const kernels::Box& b, int axis) { return axis == 0 ? b.nx : axis == 1 ? b.ny : b.nz; }
   static int ranksOf(MPI_Comm comm) {
     int n = 1;
     MPI_Comm_size(comm, &n);
     return n;
   }
-  static HierarchySlice sliceOf(MPI_Comm comm, const kernels::refinement::HierarchySpec& spec) {
+  static HierarchySlice sliceOf(MPI_Comm comm, const kernels::refinement::HierarchySpec& spec, int axis) {
     int rank = 0;
     MPI_Comm_rank(comm, &rank);
-    return sliceHierarchy(spec, nestedSlabs(spec, ranksOf(comm))).at(std::size_t(rank));
+    return sliceHierarchy(spec, nestedCut(spec, ranksOf(comm), axis)).at(std::size_t(rank));
   }
   bool decomposed() const { return slice_.lower >= 0 || slice_.upper >= 0; }
   /// Level-0 position of the local level-0 cell (0, 0, 0): the whole one's, moved to the first
   /// local plane.
   static Eigen::Vector3d localOrigin(const Eigen::Vector3d& o, double dx0, const HierarchySlice& s) {
     Eigen::Vector3d p = o;
-    p[2] += dx0 * s.levels[0].lo;
+    p[s.axis] += dx0 * s.levels[0].lo;
     return p;
   }
 
-  /// A rectangle x0 <= x < x1, y0 <= y < y1 of a level's block planes (the same on every rank).
+  /// The part of a level's block planes across the cut axis that a refresh copies: lo <= c < hi
+  /// on the two other axes (the entries of the cut axis are not used; the same on every rank).
   struct Rect {
-    int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
-    std::int64_t values() const { return std::int64_t(27) * (x1 - x0) * (y1 - y0); }
+    int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    /// Values per plane (27 per cell); `axis` is the cut axis.
+    std::int64_t values(int axis) const {
+      std::int64_t n = 27;
+      for (int a = 0; a < 3; ++a)
+        if (a != axis) n *= hi[a] > lo[a] ? hi[a] - lo[a] : 0;
+      return n;
+    }
   };
   Rect whole(int l) const {
     const auto& b = local_.hierarchy().block(l);
-    return {0, b.nx, 0, b.ny};
+    return {{0, 0, 0}, {b.nx, b.ny, b.nz}};
   }
   /// The cells of level l covered by level l + 1 (those a restriction writes).
   Rect covered(int l) const {
     const auto& child = slice_.spec.levels[std::size_t(l + 1)];
     const int pad = local_.hierarchy().pad(l);
-    return {pad + child.origin[0], pad + child.origin[0] + child.n[0] / 2, pad + child.origin[1],
-            pad + child.origin[1] + child.n[1] / 2};
+    Rect r;
+    for (int a = 0; a < 3; ++a) {
+      r.lo[a] = pad + child.origin[a];
+      r.hi[a] = r.lo[a] + child.n[a] / 2;
+    }
+    return r;
   }
-  /// The bodies' bands at the finest time t_n in the finest block, + 2 cells in x and y (the
-  /// refill changes cells of the band only; as SlabBodyFlow::nearBodies). The bands are taken in
-  /// the whole finest level, so every rank gets the same rectangle, also a rank the bodies do
-  /// not reach (x and y indices are the same in the whole and the local block).
+  /// The bodies' bands at the finest time t_n in the finest block, + 2 cells across the cut
+  /// axis (the refill changes cells of the band only; as SlabBodyFlow::nearBodies). The bands
+  /// are taken in the whole finest level, so every rank gets the same rectangle, also a rank the
+  /// bodies do not reach (the indices across the cut axis are the same in the whole and the
+  /// local block).
   Rect nearBodies() {
     const double t = double(local_.hierarchy().finestSteps()) * wholeFinest_.dt_s;
-    const auto b = local_.bodies().nearBandsAt(t, wholeFinest_, 2);
+    const auto b = local_.bodies().nearBandsAt(t, wholeFinest_, 2, slice_.axis);
     if (b.empty()) return {};
-    return {b.lo[0], b.hi[0], b.lo[1], b.hi[1]};
+    return {{b.lo[0], b.lo[1], b.lo[2]}, {b.hi[0], b.hi[1], b.hi[2]}};
   }
 
   void allocate(int l) {
     const auto& s = slice_.levels[std::size_t(l)];
-    const auto p = whole(l).values();
+    const auto p = whole(l).values(slice_.axis);
     Level v;
     v.send = Buffer("wingbeat::nestedHaloSend", std::size_t(p * (s.toLower + s.toUpper)));
     v.recv = Buffer("wingbeat::nestedHaloRecv", std::size_t(p * (s.fromLower() + s.fromUpper())));
@@ -209,42 +242,69 @@ class SlabHierarchyFlow {
     halo_.push_back(std::move(v));
   }
 
-  /// Copies rectangle r of global level-l planes [k0, k1) between the level's current state and
-  /// buffer[at, ...); returns the end.
-  template <bool Pack>
-  std::int64_t copyPlanes(int l, const Rect& r, int k0, int k1, const Buffer& buffer, std::int64_t at) {
+  /// The planes of level l's local block (along the cut axis) that the neighbours keep in their
+  /// overlaps: the owned ones next to each cut.
+  std::vector<std::pair<int, int>> sentBlockPlanes(int l) const {
+    const auto& s = slice_.levels[std::size_t(l)];
+    const int shift = local_.hierarchy().pad(l) - s.lo;
+    return {{s.ownLo + shift, s.ownLo + s.toLower + shift}, {s.ownHi - s.toUpper + shift, s.ownHi + shift}};
+  }
+
+  /// Copies rectangle r of global level-l planes [k0, k1) along the cut axis between `state`
+  /// (a state of level l) and buffer[at, ...), one box; returns the end.
+  template <bool Pack, class Field>
+  std::int64_t copyPlanes(int l, const Field& state, const Rect& r, int k0, int k1, const Buffer& buffer,
+                          std::int64_t at) {
     auto& h = local_.hierarchy();
-    const int shift = h.pad(l) - slice_.levels[std::size_t(l)].lo;
-    for (int k = k0; k < k1; ++k) {
-      const kernels::PlaneSegment seg{k + shift, r.x0, r.x1, r.y0, r.y1, kernels::ZCrossing::allDirections()};
-      kernels::copySegment<Pack, T>(h.space(), h.state(l), seg, buffer, at);
-      at += seg.length();
-    }
-    return at;
+    const int a = slice_.axis, shift = h.pad(l) - slice_.levels[std::size_t(l)].lo;
+    kernels::BoxSegment seg{{r.lo[0], r.lo[1], r.lo[2]}, {r.hi[0], r.hi[1], r.hi[2]},
+                            kernels::ZCrossing::allDirections()};
+    seg.lo[a] = k0 + shift;
+    seg.hi[a] = k1 + shift;
+    if (k1 <= k0) return at;
+    kernels::copyBox<Pack, T>(h.space(), state, seg, buffer, at);
+    return at + seg.length();
   }
 
   /// Rectangle r of level l's overlap planes from the neighbours that own them (collective).
   void refresh(int l, const Rect& r) {
+    beginRefresh(l, r, local_.hierarchy().state(l));
+    finishRefresh(l, r);
+  }
+  /// Packs rectangle r of the sent planes of `state` (level l) and starts their transfer.
+  template <class Field>
+  void beginRefresh(int l, const Rect& r, const Field& state) {
     kernels::PhaseScope timed(kernels::Phase::Halo);
     const auto& s = slice_.levels[std::size_t(l)];
     auto& v = halo_[std::size_t(l)];
-    const auto p = r.values();
-    const auto sent = p * (s.toLower + s.toUpper), received = p * (s.fromLower() + s.fromUpper());
-    const auto lower = copyPlanes<true>(l, r, s.ownLo, s.ownLo + s.toLower, v.send, 0);
-    copyPlanes<true>(l, r, s.ownHi - s.toUpper, s.ownHi, v.send, lower);
+    const auto p = r.values(slice_.axis);
+    const auto sent = p * (s.toLower + s.toUpper);
+    const auto lower = copyPlanes<true>(l, state, r, s.ownLo, s.ownLo + s.toLower, v.send, 0);
+    copyPlanes<true>(l, state, r, s.ownHi - s.toUpper, s.ownHi, v.send, lower);
     local_.hierarchy().fence();
     Kokkos::deep_copy(Kokkos::subview(v.sendHost, std::make_pair(std::int64_t(0), sent)),
                       Kokkos::subview(v.send, std::make_pair(std::int64_t(0), sent)));
     exchange_.begin(v.sendHost.data(), int(p * s.toLower), v.sendHost.data() + p * s.toLower, int(p * s.toUpper),
                     v.recvHost.data(), int(p * s.fromLower()), v.recvHost.data() + p * s.fromLower(),
                     int(p * s.fromUpper()), mpiType<T>());
+    haloValuesTotal_ += sent;
+    inFlight_ = l;
+  }
+  /// Waits for the transfer of beginRefresh(l, r, ...) and writes it into level l's overlap
+  /// planes of its current state.
+  void finishRefresh(int l, const Rect& r) {
+    kernels::PhaseScope timed(kernels::Phase::Halo);
+    const auto& s = slice_.levels[std::size_t(l)];
+    auto& v = halo_[std::size_t(l)];
+    const auto received = r.values(slice_.axis) * (s.fromLower() + s.fromUpper());
     exchange_.finish();
+    inFlight_ = -1;
     Kokkos::deep_copy(Kokkos::subview(v.recv, std::make_pair(std::int64_t(0), received)),
                       Kokkos::subview(v.recvHost, std::make_pair(std::int64_t(0), received)));
-    const auto below = copyPlanes<false>(l, r, s.lo, s.ownLo, v.recv, 0);
-    copyPlanes<false>(l, r, s.ownHi, s.hi, v.recv, below);
+    const auto& state = local_.hierarchy().state(l);
+    const auto below = copyPlanes<false>(l, state, r, s.lo, s.ownLo, v.recv, 0);
+    copyPlanes<false>(l, state, r, s.ownHi, s.hi, v.recv, below);
     local_.hierarchy().fence();
-    haloValuesTotal_ += sent;
   }
 
   struct Level {
@@ -261,6 +321,7 @@ class SlabHierarchyFlow {
   HaloExchange exchange_;
   std::vector<Level> halo_;
   std::int64_t haloValuesTotal_ = 0;
+  int inFlight_ = -1;  ///< the level whose refresh beginRefresh started (-1: none)
 };
 
 }  // namespace wingbeat::parallel

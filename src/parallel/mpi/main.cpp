@@ -1,7 +1,7 @@
 // wingbeat_mpi: the MPI-decomposed lattice (src/parallel/mpi/), run under mpirun.
 //   mpirun -np P wingbeat_mpi [--threads T] taylor-green [--n N | --nx --ny --nz] [--steps S]
 //          [--precision float|double] [--collision cumulant|bgk] [--verify] [--json FILE]
-//   mpirun -np P wingbeat_mpi nested [--levels 2|3] [--steps S] [--nz N] [--precision float|double]
+//   mpirun -np P wingbeat_mpi nested [--levels 2|3] [--steps S] [--nz N] [--axis y|z] [--precision float|double]
 //   wingbeat_mpi projection --rank-mlups R [--bandwidth GBs] [--latency us] [--strong N]...
 //          [--weak N] [--csv FILE]
 // verify: gathered populations vs one process, exit 1 unless bit-identical; otherwise a bench
@@ -123,11 +123,14 @@ int main(int argc, char** argv) {
   tg->add_option("--collision", o.collision)->check(CLI::IsMember({"cumulant", "bgk"}));
   tg->add_flag("--verify", o.verify, "compare with one process, bit for bit");
   tg->add_option("--json", json, "also write the result as JSON (rank 0)");
-  auto* nested = app.add_subcommand("nested", "nested hierarchy in z slabs against the whole one, bit for bit");
+  auto* nested = app.add_subcommand("nested", "nested hierarchy in y or z slabs against the whole one, bit for bit");
   wingbeat::parallel::MpiNestedOptions no;
   nested->add_option("--levels", no.levels, "refinement levels")->check(CLI::Range(2, 3));
   nested->add_option("--steps", no.steps, "level-0 steps")->check(CLI::Range(0, 1000));
-  nested->add_option("--nz", no.nz, "level-0 planes along z, the split axis")->check(CLI::Range(12, 512));
+  nested->add_option("--nz", no.nz, "level-0 planes along the split axis")->check(CLI::Range(12, 512));
+  nested->add_option_function<std::string>("--axis", [&no](const std::string& a) { no.axis = a == "y" ? 1 : 2; },
+                                           "the split axis, y or z (default z)")
+      ->check(CLI::IsMember({"y", "z"}));
   nested->add_option("--precision", no.precision)->check(CLI::IsMember({"float", "double"}));
   auto* proj = app.add_subcommand("projection", "PROJECTED strong/weak scaling from a measured rank rate (a model)");
   ProjectionOptions po;
