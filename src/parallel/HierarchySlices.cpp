@@ -116,7 +116,7 @@ std::vector<double> nestedPlaneCost(const HierarchySpec& spec, int axis) {
   return cost;
 }
 
-std::vector<Slab> nestedSlabs(const HierarchySpec& spec, int ranks, int axis) {
+std::vector<Slab> nestedSlabs(const HierarchySpec& spec, int ranks, int axis, int granule) {
   if (ranks == 1) return costBalancedSlabs(nestedPlaneCost(spec, axis), 1);
   checkAxis(axis);
   // the cuts inside the finest level's level-0 planes: then every rank owns cells of every level
@@ -126,6 +126,7 @@ std::vector<Slab> nestedSlabs(const HierarchySpec& spec, int ranks, int axis) {
   limits.minPlanes = overlapPlanes(0, L);
   limits.firstCut = (start[L] >> L) + 1;                            // past the first finest plane
   limits.lastCut = (start[L] + spec.levels[L].n[axis] - 1) >> L;  // the last finest plane
+  limits.granule = granule;
   try {
     return costBalancedSlabs(nestedPlaneCost(spec, axis), ranks, limits);
   } catch (const std::invalid_argument& e) {
@@ -140,10 +141,10 @@ static int finestSpan(const HierarchySpec& spec, int axis) {
   return ((start[L] + spec.levels[L].n[axis] - 1) >> L) - (start[L] >> L) + 1;
 }
 
-NestedCut nestedCut(const HierarchySpec& spec, int ranks, int axis) {
+NestedCut nestedCut(const HierarchySpec& spec, int ranks, int axis, int granule) {
   if (axis >= 0) {
     checkAxis(axis);
-    NestedCut c{axis, nestedSlabs(spec, ranks, axis)};
+    NestedCut c{axis, nestedSlabs(spec, ranks, axis, granule)};
     (void)sliceHierarchy(spec, c.slabs, axis);
     return c;
   }
@@ -151,7 +152,7 @@ NestedCut nestedCut(const HierarchySpec& spec, int ranks, int axis) {
   std::string reason;
   for (int a : order) {
     try {
-      return nestedCut(spec, ranks, a);
+      return nestedCut(spec, ranks, a, granule);
     } catch (const std::invalid_argument& e) {
       if (reason.empty()) reason = e.what();  // the reason along the axis with room for the most cuts
     }

@@ -66,14 +66,17 @@ std::vector<double> nestedPlaneCost(const kernels::refinement::HierarchySpec& sp
 
 /// The slabs of `ranks` ranks along `axis` (1 or 2): cost-balanced by nestedPlaneCost, each at
 /// least the level-0 overlap thick, every cut inside the finest level's planes (so every rank
-/// owns cells of every level); one rank: the whole block. Throws std::invalid_argument when no
-/// split fits.
-std::vector<Slab> nestedSlabs(const kernels::refinement::HierarchySpec& spec, int ranks, int axis = 2);
+/// owns cells of every level) and on a multiple of `granule` level-0 planes (a flow snapshot at
+/// stride s = granule: a level-l output cell spans s level-l cells aligned to the level-0
+/// corner, so a cut at level-0 plane A, level-l plane A 2^l, then splits no output cell of any
+/// level); one rank: the whole block. Throws std::invalid_argument when no split fits.
+std::vector<Slab> nestedSlabs(const kernels::refinement::HierarchySpec& spec, int ranks, int axis = 2,
+                              int granule = 1);
 
 /// The split of `ranks` ranks along `axis`, or (axis < 0) along the axis the header says;
 /// checked by sliceHierarchy. Throws std::invalid_argument when neither axis fits, with the
 /// reason along the axis that has room for more cuts.
-NestedCut nestedCut(const kernels::refinement::HierarchySpec& spec, int ranks, int axis = -1);
+NestedCut nestedCut(const kernels::refinement::HierarchySpec& spec, int ranks, int axis = -1, int granule = 1);
 
 /// Every rank's slice of `slabs` along `axis` (from nestedSlabs). Throws std::invalid_argument
 /// for what cannot be split (header), naming the rank and the level.

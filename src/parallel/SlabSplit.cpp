@@ -20,9 +20,37 @@ int mostRanks(int n, const SlabLimits& l) {
   return hi < lo ? 1 : 2 + (hi - lo) / m;
 }
 
+/// The split of `limits` with a granule g > 1: the same split over groups of g planes, the
+/// limits rounded inwards to whole groups.
+std::vector<Slab> inGranules(const std::vector<double>& planeCost, int ranks, const SlabLimits& limits) {
+  const int g = limits.granule, n = int(planeCost.size()), groups = (n + g - 1) / g;
+  std::vector<double> cost(std::size_t(groups), 0.0);
+  for (int i = 0; i < n; ++i) cost[std::size_t(i / g)] += planeCost[std::size_t(i)];
+  SlabLimits l;
+  l.minPlanes = (limits.minPlanes + g - 1) / g;
+  l.firstCut = (limits.firstCut + g - 1) / g;
+  l.lastCut = std::min(limits.lastCut / g, (1 << 30) / g);
+  std::vector<Slab> slabs;
+  try {
+    slabs = costBalancedSlabs(cost, ranks, l);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("cut on whole groups of {} planes (one output cell of the flow "
+                                            "snapshots; counted in groups below; a smaller output.vtk_stride allows more): {}",
+                                            g, e.what()));
+  }
+  for (auto& s : slabs) {
+    const int end = std::min(n, (s.first + s.planes) * g);
+    s.first *= g;
+    s.planes = end - s.first;
+  }
+  return slabs;
+}
+
 }  // namespace
 
 std::vector<Slab> costBalancedSlabs(const std::vector<double>& planeCost, int ranks, const SlabLimits& limits) {
+  if (limits.granule < 1) throw std::invalid_argument(fmt::format("slab granule {}: must be >= 1", limits.granule));
+  if (limits.granule > 1) return inGranules(planeCost, ranks, limits);
   const int n = int(planeCost.size()), m = limits.minPlanes;
   if (ranks < 1) throw std::invalid_argument(fmt::format("{} ranks: need at least 1", ranks));
   if (m < 1) throw std::invalid_argument(fmt::format("at least {} planes per slab: must be >= 1", m));

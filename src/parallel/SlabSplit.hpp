@@ -27,6 +27,7 @@ std::vector<Slab> costBalancedSlabs(const std::vector<double>& planeCost, int ra
 struct SlabLimits {
   int minPlanes = 1;
   int firstCut = 0, lastCut = 1 << 30;
+  int granule = 1;  ///< every cut on a multiple of it (whole output cells of a flow snapshot)
 };
 
 /// The same split within `limits` (a decomposed nested hierarchy: slabs as thick as its

@@ -416,7 +416,7 @@ void addSlabs(const FlappingCase& c, const Plan& p, nlohmann::json& grid, bool q
     cut.slabs = parallel::costBalancedSlabs(parallel::uniformPlaneCost(b.nz, b.nx, b.ny), parallel::worldSize(),
                                             slabGranule(c));
   } else {
-    cut = parallel::nestedCut(p.nested->spec, parallel::worldSize(), nestedCutAxis(c));
+    cut = parallel::nestedCut(p.nested->spec, parallel::worldSize(), nestedCutAxis(c), slabGranule(c));
   }
   const char axis = "xyz"[cut.axis];
   grid["ranks"] = parallel::worldSize();
@@ -475,7 +475,7 @@ void setupNestedSlabs(const FlappingCase& c, Plan& p, Flow& f, output::FlowSnaps
   const auto& g = *p.nested;
   auto b = std::make_shared<LbmWingBackend<TT, FlowT>>(p.planform, g.rotationPoint_m, [&](BodySpec wing) {
     return std::make_unique<FlowT>(MPI_COMM_WORLD, g.spec, g.origin0_m, g.dx0_m, g.dt0_s, c.density_kgm3,
-                                   std::vector<BodySpec>{wing}, plateTreatment(c), nestedCutAxis(c));
+                                   std::vector<BodySpec>{wing}, plateTreatment(c), nestedCutAxis(c), slabGranule(c));
   });
   bindLbmBackend(f, b);
   f.divergence = [b, dx0 = g.dx0_m, o = g.rotationPoint_m, lim = c.maxLatticeSpeed] {

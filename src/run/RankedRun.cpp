@@ -21,17 +21,12 @@ int nestedCutAxis(const FlappingCase& c) {
 namespace {
 
 /// Nested grids on several ranks: the hierarchy must split (src/parallel/HierarchySlices.hpp),
-/// and their flow snapshots are written in pieces at stride 1 only (a coarser output cell
-/// could straddle a cut of a finer level).
+/// with the cuts on whole output cells of the flow snapshots.
 template <class Refuse>
 void refuseNestedSplit(const FlappingCase& c, const kernels::refinement::HierarchySpec& spec, int ranks,
                        const Refuse& refuse) {
-  if (slabGranule(c) > 1)
-    refuse(fmt::format("flow snapshots of nested grids on several ranks are written at output.vtk_stride = 1 only "
-                       "(it is {}); set output.vtk_stride = 1, or output.vtk_every_periods = 0, or run on one rank",
-                       c.vtkStride));
   try {
-    (void)parallel::nestedCut(spec, ranks, nestedCutAxis(c));
+    (void)parallel::nestedCut(spec, ranks, nestedCutAxis(c), slabGranule(c));
   } catch (const std::invalid_argument& e) {
     refuse(fmt::format("the nested grids cannot be split: {}", e.what()));
   }

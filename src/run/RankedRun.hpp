@@ -6,8 +6,8 @@
 //  - Refused before anything is written: the quasi-steady backend, wall-clock checkpoints
 //    (ranks would checkpoint at different steps), more ranks than z planes (or than groups of
 //    output.vtk_stride planes when flow snapshots are written), nested grids that the ranks
-//    cannot split (slabs thinner than the overlaps, a rank without a level) and their flow
-//    snapshots at output.vtk_stride > 1.
+//    cannot split (slabs thinner than the overlaps, a rank without a level, cuts on whole
+//    output cells that do not fit).
 //  - Rank 0 writes the run folder's outputs as one process would; rank r > 0 keeps only its
 //    checkpoints, in OUT/ranks/<r>/ (written at the same steps on every rank), and its piece of
 //    each flow snapshot in OUT/vtk/ (output/VtkImageLevels.hpp, writeImageLevelPieces).

@@ -53,7 +53,8 @@ set_tests_properties(mpi.TooManyRanksRefused PROPERTIES PASS_REGULAR_EXPRESSION 
 # variant tiny_nested.toml (cut along y, lbm.cut_axis = "auto": its finest level is longer
 # along y) on 2 ranks (and continued from its checkpoints), on 4 ranks (more than z cuts would
 # allow), and along z on 3 ranks (9 + 4 + 9 level-0 planes): the wing and the finer level cross
-# the cuts; snapshots at stride 1, one piece per rank and level, blanking included.
+# the cuts; snapshots one piece per rank and level, blanking included, at stride 1 (on 4 ranks at
+# stride 2: the cuts on even level-0 planes, so no output cell of either level is split).
 # nested_three_levels.toml (3 levels) on 3 ranks in y slabs (21 + 6 + 21 planes): the wing
 # stays on the middle rank, the others find no links but take part in every exchange. On 7
 # ranks tiny_nested's y cuts, which must lie inside the finest level (level-0 planes 8 .. 26)
@@ -71,7 +72,7 @@ string(REPLACE ";" " " _wb_mpi_flags_text "${_wb_mpi_flags}")
 wingbeat_mpi_run_test(mpi.FlappingTwoRanksMatchOneProcessAndRestart 2 tiny_flapping.toml --restart --vtk-stride 1)
 wingbeat_mpi_run_test(mpi.FlappingThreeRanksUnevenMatchOneProcess 3 tiny_flapping.toml --vtk-stride 2)
 wingbeat_mpi_run_test(mpi.FlappingNestedTwoRanksMatchOneProcessAndRestart 2 tiny_nested.toml --restart --vtk-stride 1)
-wingbeat_mpi_run_test(mpi.FlappingNestedFourRanksYSlabsMatchOneProcess 4 tiny_nested.toml --vtk-stride 1 --cut-axis y)
+wingbeat_mpi_run_test(mpi.FlappingNestedFourRanksYSlabsMatchOneProcess 4 tiny_nested.toml --vtk-stride 2 --cut-axis y)
 wingbeat_mpi_run_test(mpi.FlappingNestedThreeRanksZSlabsMatchOneProcess 3 tiny_nested.toml --vtk-stride 1 --cut-axis z)
 wingbeat_mpi_run_test(mpi.FlappingNestedWingOnOneRankOfThree 3 nested_three_levels.toml --vtk-stride 1)
 

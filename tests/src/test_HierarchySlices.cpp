@@ -257,3 +257,25 @@ TEST(HierarchySlices, TheCutGoesAlongTheLongerFinestLevel) {
     EXPECT_NE(std::string(e.what()).find("periodic z faces"), std::string::npos) << e.what();
   }
 }
+
+TEST(HierarchySlices, CutsOnWholeOutputCellsOfTheSnapshots) {
+  // stride 2 or 3: every cut on a multiple of it, still inside the finest level (planes 6 .. 25
+  // of threeLevels(32)) and at least the level-0 overlap apart
+  const auto spec = threeLevels(32);
+  for (int stride : {2, 3})
+    for (int ranks : {2, 3, 4}) {
+      const auto slabs = nestedSlabs(spec, ranks, 2, stride);
+      ASSERT_EQ(int(slabs.size()), ranks);
+      for (std::size_t r = 1; r < slabs.size(); ++r) {
+        EXPECT_EQ(slabs[r].first % stride, 0) << "stride " << stride << " rank " << r;
+        EXPECT_GE(slabs[r].first, 7);
+        EXPECT_LE(slabs[r].first, 25);
+      }
+      for (const auto& s : slabs) EXPECT_GE(s.planes, 4);
+      EXPECT_NO_THROW((void)sliceHierarchy(spec, slabs));
+    }
+  // 6 ranks fit with cuts 4 apart in planes 7 .. 25, not on multiples of 3: the cuts then lie
+  // on 9, 12, .. 24, 6 apart (two groups of 3 hold the overlap of 4), room for 4 ranks
+  EXPECT_NO_THROW((void)nestedSlabs(spec, 6, 2, 1));
+  EXPECT_THROW((void)nestedSlabs(spec, 6, 2, 3), std::invalid_argument);
+}

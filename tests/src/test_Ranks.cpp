@@ -3,8 +3,9 @@
 // argument, rank 0's folder is the run folder itself, nothing a run on one rank does is
 // refused, and a failure in openOnRootFirst reaches the caller; for a run on several ranks,
 // what they cannot do is refused with the reason named (wall-clock checkpoints, more ranks than
-// planes, nested grids whose slabs would be thinner than the overlaps, their snapshots at a
-// stride > 1). The several-rank runs themselves run under mpirun in tests/parallel (label mpi).
+// planes, nested grids whose slabs would be thinner than the overlaps, or whose cuts on whole
+// output cells of a snapshot stride do not fit); a stride whose cuts fit is not refused. The
+// several-rank runs themselves run under mpirun in tests/parallel (label mpi).
 #include <gtest/gtest.h>
 #include <stdexcept>
 #include <string>
@@ -88,7 +89,10 @@ TEST(Ranks, SeveralRanksRefuseWhatTheyCannotDoWithTheReason) {
   EXPECT_NE(refusal(c, 7, 0, &spec).find("cannot be split"), std::string::npos) << refusal(c, 7, 0, &spec);
   c.vtkEveryPeriods = 0.5;
   EXPECT_EQ(refusal(c, 2, 0, &spec), "");
-  c.vtkStride = 2;
-  EXPECT_NE(refusal(c, 2, 0, &spec).find("vtk_stride = 1 only"), std::string::npos);
+  c.vtkStride = 2;  // the cuts on whole output cells: planes 8, 12 or 16 of the finest level's 4 .. 19
+  EXPECT_EQ(refusal(c, 2, 0, &spec), "");
+  c.vtkStride = 8;  // cuts at 8 and 16 only
+  EXPECT_EQ(refusal(c, 3, 0, &spec), "");
+  EXPECT_NE(refusal(c, 4, 0, &spec).find("whole groups of 8 planes"), std::string::npos) << refusal(c, 4, 0, &spec);
   EXPECT_EQ(refusal(c, 1, 0, &spec), "");
 }

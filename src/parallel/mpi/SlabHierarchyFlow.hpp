@@ -27,7 +27,8 @@
 // with bodies the load sums are added in another order, so loads and theta agree to round-off.
 // The absorbing layer is the whole block's cut to the local planes (src/parallel/SpongeSlab.hpp).
 // A flow snapshot is written in pieces, one per rank and level, each computed from the rank's
-// own planes and its overlap (stride 1: an output cell is one node, so no cut splits one). One
+// own planes and its overlap; at a stride s the cuts lie on multiples of s level-0 planes, so
+// no cut splits an output cell of any level (HierarchySlices.hpp, nestedSlabs). One
 // rank: the local hierarchy is the whole one and nothing is exchanged (the same bits as
 // NestedBodyFlow).
 // Halo values per refresh of level l: 27 x (its rectangle across the cut axis) x (overlap planes
@@ -63,13 +64,13 @@ class SlabHierarchyFlow {
 
   /// `spec` and origin0_m describe the whole hierarchy (as for NestedBodyFlow); the slabs are
   /// cost-balanced over the ranks of `comm`, along `cutAxis` (1: y, 2: z; < 0: nestedCut's
-  /// choice). Throws std::invalid_argument (HierarchySlices.hpp) for a hierarchy these ranks
+  /// choice), cut on multiples of `granule` level-0 planes (the snapshots' stride). Throws std::invalid_argument (HierarchySlices.hpp) for a hierarchy these ranks
   /// cannot split, and when a body is not inside the finest level.
   SlabHierarchyFlow(MPI_Comm comm, const kernels::refinement::HierarchySpec& spec, const Eigen::Vector3d& origin0_m,
                     double dx0_m, double dt0_s, double rho0_kgm3, std::vector<BodySpec> bodies,
-                    const PlateTreatment& plates = {}, int cutAxis = -1)
+                    const PlateTreatment& plates = {}, int cutAxis = -1, int granule = 1)
       : comm_(comm), global_(spec), wholeFinest_(Local::finestFrameOf(spec, origin0_m, dx0_m, dt0_s)),
-        slice_(sliceOf(comm, spec, cutAxis)), origin0_(localOrigin(origin0_m, dx0_m, slice_)),
+        slice_(sliceOf(comm, spec, cutAxis, granule)), origin0_(localOrigin(origin0_m, dx0_m, slice_)),
         local_(slice_.spec, origin0_, dx0_m, dt0_s, rho0_kgm3,
                Local::inside(spec, origin0_m, dx0_m, dt0_s, std::move(bodies)), plates, false),
         exchange_(comm, slice_.lower < 0 ? MPI_PROC_NULL : slice_.lower,
@@ -139,7 +140,7 @@ class SlabHierarchyFlow {
     });
   }
   /// This rank's pieces of a flow snapshot of every level (src/parallel/SlabPiece.hpp: the
-  /// output cells of its own planes, stride 1), frame0 placing level 0 of the whole hierarchy;
+  /// output cells of its own planes), frame0 placing level 0 of the whole hierarchy;
   /// none when the sampling of the whole grid is empty (the same on every rank). Between
   /// level-0 steps (levelsAligned), when every overlap holds its owner's values.
   std::vector<output::ImageLevel> snapshotPieces(const geometry::LatticeFrame& frame0, double rho0_kgm3,
@@ -178,10 +179,11 @@ class SlabHierarchyFlow {
     MPI_Comm_size(comm, &n);
     return n;
   }
-  static HierarchySlice sliceOf(MPI_Comm comm, const kernels::refinement::HierarchySpec& spec, int axis) {
+  static HierarchySlice sliceOf(MPI_Comm comm, const kernels::refinement::HierarchySpec& spec, int axis,
+                                int granule) {
     int rank = 0;
     MPI_Comm_rank(comm, &rank);
-    return sliceHierarchy(spec, nestedCut(spec, ranksOf(comm), axis)).at(std::size_t(rank));
+    return sliceHierarchy(spec, nestedCut(spec, ranksOf(comm), axis, granule)).at(std::size_t(rank));
   }
   bool decomposed() const { return slice_.lower >= 0 || slice_.upper >= 0; }
   /// Level-0 position of the local level-0 cell (0, 0, 0): the whole one's, moved to the first
