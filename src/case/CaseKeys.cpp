@@ -234,7 +234,8 @@ void lbmKeys(std::vector<CaseKey>& k) {
                     "rescaling) or `rohde` (Rohde et al. 2006 volumetric packets, mass conserved to round-off)"));
   k.push_back(plain("lbm.cut_axis", &FC::cutAxis, R{}, "",
                     "nested grids on several MPI ranks: the axis of the slabs, `y`, `z`, or `auto` (the one along "
-                    "which the finest level is longer; the other if that one cannot be split)"));
+                    "which the finest level is longer; the other if that one cannot be split); one uniform grid "
+                    "is cut along z"));
   k.push_back(plain("lbm.max_lattice_speed", &FC::maxLatticeSpeed, R{0.0, 0.2, true}, "",
                     "lattice speed of the peak tip speed (sets Δt; tip Mach = √3 × this)"));
   k.push_back(plain("lbm.margin_chords", &FC::marginChords, R{0.5, 50.0}, "c̄",

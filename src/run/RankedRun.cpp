@@ -44,6 +44,8 @@ void refuseOnRanks(const FlappingCase& c, int n, int zPlanes, const kernels::ref
     refuse("output.checkpoint_every_minutes would checkpoint the ranks at different steps; use "
            "output.checkpoint_every_periods");
   if (nested) return refuseNestedSplit(c, *nested, n, refuse);
+  if (c.cutAxis == CutAxis::Y)
+    refuse("lbm.cut_axis = \"y\" applies to nested grids (lbm.levels > 1); one uniform grid is cut along z");
   const int granule = slabGranule(c), groups = (zPlanes + granule - 1) / granule;
   if (zPlanes < n)
     refuse(fmt::format("the grid has {} planes along z and each rank needs at least one; use at most {} ranks",

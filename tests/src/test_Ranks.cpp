@@ -3,9 +3,10 @@
 // argument, rank 0's folder is the run folder itself, nothing a run on one rank does is
 // refused, and a failure in openOnRootFirst reaches the caller; for a run on several ranks,
 // what they cannot do is refused with the reason named (wall-clock checkpoints, more ranks than
-// planes, nested grids whose slabs would be thinner than the overlaps, or whose cuts on whole
-// output cells of a snapshot stride do not fit); a stride whose cuts fit is not refused. The
-// several-rank runs themselves run under mpirun in tests/parallel (label mpi).
+// planes, a y cut of a uniform grid, nested grids whose slabs would be thinner than the
+// overlaps, or whose cuts on whole output cells of a snapshot stride do not fit); a stride
+// whose cuts fit is not refused. The several-rank runs themselves run under mpirun in
+// tests/parallel (label mpi).
 #include <gtest/gtest.h>
 #include <stdexcept>
 #include <string>
@@ -80,6 +81,11 @@ TEST(Ranks, SeveralRanksRefuseWhatTheyCannotDoWithTheReason) {
   c.sourcePath = "case.toml";
   EXPECT_EQ(refusal(c, 2, 10, nullptr), "");
   EXPECT_NE(refusal(c, 11, 10, nullptr).find("at most 10 ranks"), std::string::npos);
+  c.cutAxis = CutAxis::Y;  // a uniform grid is cut along z
+  EXPECT_NE(refusal(c, 2, 10, nullptr).find("applies to nested grids"), std::string::npos);
+  c.cutAxis = CutAxis::Z;
+  EXPECT_EQ(refusal(c, 2, 10, nullptr), "");
+  c.cutAxis = CutAxis::Auto;
   c.checkpointEveryMinutes = 5;
   EXPECT_NE(refusal(c, 2, 10, nullptr).find("checkpoint_every_minutes"), std::string::npos);
   c.checkpointEveryMinutes = 0;
