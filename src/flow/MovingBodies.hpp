@@ -278,7 +278,8 @@ class MovingBodies {
   /// processes (their owners refill those cells).
   void clearOutsideOwned(const geometry::Band& b) {
     const int a = ownAxis_;
-    const std::pair<int, int> outside[2] = {{b.lo[a], std::min(b.hi[a], own_[0])}, {std::max(b.lo[a], own_[1]), b.hi[a]}};
+    const std::pair<int, int> outside[2] = {{b.lo[a], std::min(b.hi[a], own_[0])},
+                                            {std::max(b.lo[a], own_[1]), b.hi[a]}};
     for (const auto& [c0, c1] : outside) {
       geometry::Band part = b;
       part.lo[a] = c0;

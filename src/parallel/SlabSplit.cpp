@@ -35,7 +35,8 @@ std::vector<Slab> inGranules(const std::vector<double>& planeCost, int ranks, co
     slabs = costBalancedSlabs(cost, ranks, l);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(fmt::format("cut on whole groups of {} planes (one output cell of the flow "
-                                            "snapshots; counted in groups below; a smaller output.vtk_stride allows more): {}",
+                                            "snapshots; counted in groups below; a smaller output.vtk_stride "
+                                            "allows more): {}",
                                             g, e.what()));
   }
   for (auto& s : slabs) {

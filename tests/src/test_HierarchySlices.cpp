@@ -10,8 +10,9 @@
 // without a finer level are refused with the reason named; y slabs of the box turned (y and z
 // swapped) are its z slabs, with the y faces periodic at the cuts; nestedCut takes the axis
 // along which the finest level spans more level-0 planes, the other where that one cannot be
-// split, and names the first axis's reason when neither can; x is never cut. The bit-for-bit check of the split itself runs under mpirun
-// (wingbeat_mpi nested, tests/parallel).
+// split, and names the first axis's reason when neither can; x is never cut; cuts on whole
+// output cells of a snapshot stride. The bit-for-bit check of the split itself runs under
+// mpirun (wingbeat_mpi nested, tests/parallel).
 #include <gtest/gtest.h>
 #include <algorithm>
 #include <numeric>

@@ -112,9 +112,9 @@ MpiNestedReport runMpiNestedCheck(MPI_Comm comm, const MpiNestedOptions& o) {
 }
 
 std::string reportText(const MpiNestedOptions& o, const MpiNestedReport& r) {
+  const std::string box = o.axis == 1 ? fmt::format("12 x {} x 12", o.nz) : fmt::format("12 x 12 x {}", o.nz);
   std::string s = fmt::format("nested hierarchy, {} levels, level 0 {}, {} level-0 steps, {}, {} ranks, {} slabs\n",
-                              o.levels, o.axis == 1 ? fmt::format("12 x {} x 12", o.nz) : fmt::format("12 x 12 x {}", o.nz),
-                              o.steps, o.precision, r.ranks, "xyz"[o.axis]);
+                              o.levels, box, o.steps, o.precision, r.ranks, "xyz"[o.axis]);
   s += describeSlabs(r.slabs);
   s += fmt::format("compared {} populations of {} ({}), {} not bit-identical, largest |difference| {:.3g}\n",
                    r.compared, r.expected, r.compared == r.expected ? "every one once" : "NOT every one once",

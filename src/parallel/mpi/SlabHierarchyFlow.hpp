@@ -8,10 +8,9 @@
 //   - whole planes after every own step of the level, overlapped with it: the step updates the
 //     planes the neighbours keep first, their copy is posted (MPI_Isend / MPI_Irecv), the step
 //     updates the other owned planes, then the copy is waited for and unpacked;
-//     and the covered rectangle (the cells a
-//     restriction writes) after every restriction into it (GridHierarchy::afterLevelUpdate), so
-//     the explosion reads the neighbour's coarse parents and the restriction its fine children
-//     as one process would;
+//   - the covered rectangle (the cells a restriction writes) after every restriction into the
+//     level (GridHierarchy::afterLevelUpdate), so the explosion reads the neighbour's coarse
+//     parents and the restriction its fine children as one process would;
 //   - on the finest level also between the bodies' refill and their bounce-back values
 //     (MovingBodies::setAfterRefill), the rectangle of the bodies' bands at t_n + 2 cells along
 //     the two uncut axes (the refill changes nothing else): the refill and the links are
@@ -64,8 +63,9 @@ class SlabHierarchyFlow {
 
   /// `spec` and origin0_m describe the whole hierarchy (as for NestedBodyFlow); the slabs are
   /// cost-balanced over the ranks of `comm`, along `cutAxis` (1: y, 2: z; < 0: nestedCut's
-  /// choice), cut on multiples of `granule` level-0 planes (the snapshots' stride). Throws std::invalid_argument (HierarchySlices.hpp) for a hierarchy these ranks
-  /// cannot split, and when a body is not inside the finest level.
+  /// choice), cut on multiples of `granule` level-0 planes (the snapshots' stride). Throws
+  /// std::invalid_argument (HierarchySlices.hpp) for a hierarchy these ranks cannot split, and
+  /// when a body is not inside the finest level.
   SlabHierarchyFlow(MPI_Comm comm, const kernels::refinement::HierarchySpec& spec, const Eigen::Vector3d& origin0_m,
                     double dx0_m, double dt0_s, double rho0_kgm3, std::vector<BodySpec> bodies,
                     const PlateTreatment& plates = {}, int cutAxis = -1, int granule = 1)
@@ -126,7 +126,8 @@ class SlabHierarchyFlow {
     const auto& s = slice_.levels[std::size_t(l)];
     if (s.ownHi <= s.ownLo) return {0, 0};
     const int n = global_.levels[std::size_t(l)].n[slice_.axis], pad = h.pad(l);
-    return {s.ownLo == 0 ? 0 : pad + s.ownLo - s.lo, s.ownHi == n ? extent(h.block(l), slice_.axis) : pad + s.ownHi - s.lo};
+    const int end = extent(h.block(l), slice_.axis);
+    return {s.ownLo == 0 ? 0 : pad + s.ownLo - s.lo, s.ownHi == n ? end : pad + s.ownHi - s.lo};
   }
   /// Initialises every level from field(pos, rho, u, grad) as GridHierarchy::initialise, pos in
   /// the whole hierarchy's level-0 cell units (collective).
