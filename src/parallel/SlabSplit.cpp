@@ -92,22 +92,15 @@ std::vector<Slab> costBalancedSlabs(const std::vector<double>& planeCost, int ra
 
 std::vector<Slab> costBalancedSlabs(const std::vector<double>& planeCost, int ranks, int granule) {
   if (granule < 1) throw std::invalid_argument(fmt::format("slab granule {}: must be >= 1", granule));
-  if (granule == 1) return costBalancedSlabs(planeCost, ranks);
   const int n = int(planeCost.size()), granules = (n + granule - 1) / granule;
   if (ranks > granules)
     throw std::invalid_argument(fmt::format(
         "{} ranks for a block of {} planes cut on whole groups of {} planes (one output cell of the flow "
         "snapshots): at most {} ranks; run with fewer ranks, a smaller output.vtk_stride or a larger block",
         ranks, n, granule, granules));
-  std::vector<double> cost(std::size_t(granules), 0.0);
-  for (int i = 0; i < n; ++i) cost[std::size_t(i / granule)] += planeCost[std::size_t(i)];
-  auto slabs = costBalancedSlabs(cost, ranks);
-  for (auto& s : slabs) {
-    const int end = std::min(n, (s.first + s.planes) * granule);
-    s.first *= granule;
-    s.planes = end - s.first;
-  }
-  return slabs;
+  SlabLimits limits;
+  limits.granule = granule;
+  return costBalancedSlabs(planeCost, ranks, limits);
 }
 
 std::vector<double> uniformPlaneCost(int planes, int nx, int ny, int level) {

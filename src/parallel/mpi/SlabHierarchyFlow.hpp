@@ -195,18 +195,16 @@ class SlabHierarchyFlow {
     return p;
   }
 
-  /// The part of a level's block planes across the cut axis that a refresh copies: lo <= c < hi
-  /// on the two other axes (the entries of the cut axis are not used; the same on every rank).
-  struct Rect {
-    int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
-    /// Values per plane (27 per cell); `axis` is the cut axis.
-    std::int64_t values(int axis) const {
-      std::int64_t n = 27;
-      for (int a = 0; a < 3; ++a)
-        if (a != axis) n *= hi[a] > lo[a] ? hi[a] - lo[a] : 0;
-      return n;
-    }
-  };
+  /// The part of a level's block planes across the cut axis that a refresh copies: a band whose
+  /// range along the cut axis is not used (the same on every rank).
+  using Rect = geometry::Band;
+  /// Values per plane of `r` (27 per cell) across the cut axis.
+  std::int64_t planeValues(const Rect& r) const {
+    std::int64_t n = 27;
+    for (int a = 0; a < 3; ++a)
+      if (a != slice_.axis) n *= r.hi[a] > r.lo[a] ? r.hi[a] - r.lo[a] : 0;
+    return n;
+  }
   Rect whole(int l) const {
     const auto& b = local_.hierarchy().block(l);
     return {{0, 0, 0}, {b.nx, b.ny, b.nz}};
@@ -230,13 +228,12 @@ class SlabHierarchyFlow {
   Rect nearBodies() {
     const double t = double(local_.hierarchy().finestSteps()) * wholeFinest_.dt_s;
     const auto b = local_.bodies().nearBandsAt(t, wholeFinest_, 2, slice_.axis);
-    if (b.empty()) return {};
-    return {{b.lo[0], b.lo[1], b.lo[2]}, {b.hi[0], b.hi[1], b.hi[2]}};
+    return b.empty() ? Rect{} : b;
   }
 
   void allocate(int l) {
     const auto& s = slice_.levels[std::size_t(l)];
-    const auto p = whole(l).values(slice_.axis);
+    const auto p = planeValues(whole(l));
     Level v;
     v.send = Buffer("wingbeat::nestedHaloSend", std::size_t(p * (s.toLower + s.toUpper)));
     v.recv = Buffer("wingbeat::nestedHaloRecv", std::size_t(p * (s.fromLower() + s.fromUpper())));
@@ -280,7 +277,7 @@ class SlabHierarchyFlow {
     kernels::PhaseScope timed(kernels::Phase::Halo);
     const auto& s = slice_.levels[std::size_t(l)];
     auto& v = halo_[std::size_t(l)];
-    const auto p = r.values(slice_.axis);
+    const auto p = planeValues(r);
     const auto sent = p * (s.toLower + s.toUpper);
     const auto lower = copyPlanes<true>(l, state, r, s.ownLo, s.ownLo + s.toLower, v.send, 0);
     copyPlanes<true>(l, state, r, s.ownHi - s.toUpper, s.ownHi, v.send, lower);
@@ -299,7 +296,7 @@ class SlabHierarchyFlow {
     kernels::PhaseScope timed(kernels::Phase::Halo);
     const auto& s = slice_.levels[std::size_t(l)];
     auto& v = halo_[std::size_t(l)];
-    const auto received = r.values(slice_.axis) * (s.fromLower() + s.fromUpper());
+    const auto received = planeValues(r) * (s.fromLower() + s.fromUpper());
     exchange_.finish();
     inFlight_ = -1;
     Kokkos::deep_copy(Kokkos::subview(v.recv, std::make_pair(std::int64_t(0), received)),
